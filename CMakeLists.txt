@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(ganglion VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Hierarchical real-time robot control graphs")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(GANGLION_BUILD_TESTS "Build the doctest suites" ON)
+option(GANGLION_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(GANGLION_BUILD_APPS "Build the command-line apps and demos" ON)
+set(GANGLION_SANITIZE "" CACHE STRING "Sanitizer build: '', 'thread' or 'address' (address+undefined)")
+
+include(GNUInstallDirs)
+include(cmake/GanglionWarnings.cmake)
+include(cmake/GanglionSanitizers.cmake)
+
+# Shared libraries find each other and the plugins through a relative RPATH.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core/robotics)
+add_subdirectory(core/runtime)
+add_subdirectory(components)
+if(GANGLION_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(GANGLION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/GanglionPackage.cmake)

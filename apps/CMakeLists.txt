@@ -1,0 +1,4 @@
+# Command-line apps, demos and benchmarks.
+if(GANGLION_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

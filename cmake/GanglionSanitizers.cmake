@@ -1,0 +1,14 @@
+# GANGLION_SANITIZE=thread builds everything with ThreadSanitizer;
+# GANGLION_SANITIZE=address builds with AddressSanitizer + UndefinedBehaviorSanitizer.
+if(GANGLION_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -g -O1)
+  add_link_options(-fsanitize=thread)
+  add_compile_definitions(GANGLION_SANITIZER_BUILD=1)
+elseif(GANGLION_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(GANGLION_SANITIZER_BUILD=1)
+elseif(NOT GANGLION_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "GANGLION_SANITIZE must be '', 'thread' or 'address', found '${GANGLION_SANITIZE}'")
+endif()

@@ -1,0 +1,1 @@
+# Standard component plugins, one folder per role.

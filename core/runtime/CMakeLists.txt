@@ -1,0 +1,19 @@
+# ganglion::runtime — components, ports, wait-free buffers, graphs, executors,
+# telemetry. Knows nothing of robotics: port value types are template arguments.
+add_library(ganglion_runtime SHARED
+  version.cpp)
+add_library(ganglion::runtime ALIAS ganglion_runtime)
+set_target_properties(ganglion_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME ganglion_runtime)
+target_include_directories(ganglion_runtime PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ganglion>)
+target_link_libraries(ganglion_runtime PUBLIC Threads::Threads)
+target_compile_features(ganglion_runtime PUBLIC cxx_std_20)
+target_compile_definitions(ganglion_runtime PRIVATE GANGLION_VERSION_STRING="${PROJECT_VERSION}")
+ganglion_strict_warnings(ganglion_runtime)
+
+install(TARGETS ganglion_runtime EXPORT ganglionTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ganglion/runtime
+        FILES_MATCHING PATTERN "*.hpp")

@@ -1,0 +1,28 @@
+# doctest suites, mirroring the source tree. Each suite is one executable
+# registered with ctest; ctest labels let CI pick the sanitizer subsets.
+find_package(doctest REQUIRED)
+
+# Support library: doctest main, the allocation counter, seeded RNG helpers.
+add_library(ganglion_test_support STATIC
+  support/doctest_main.cpp
+  support/alloc_counter.cpp)
+target_include_directories(ganglion_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ganglion_test_support PUBLIC doctest::doctest Threads::Threads)
+ganglion_strict_warnings(ganglion_test_support)
+
+# ganglion_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
+# Builds one doctest executable and registers it with ctest.
+function(ganglion_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ganglion_test_support ${T_LIBS})
+  ganglion_strict_warnings(${T_NAME})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME} ${T_ARGS})
+  if(T_LABELS)
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
+add_subdirectory(support)
+add_subdirectory(robotics)
+add_subdirectory(runtime)

@@ -1,0 +1,1 @@
+# Robotics test suites: one subdirectory per area of core/robotics.

@@ -1,0 +1,1 @@
+# Runtime test suites, mirroring core/runtime.
