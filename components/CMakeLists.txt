@@ -1,1 +1,5 @@
-# Standard component plugins, one folder per role.
+# Standard components, one folder per role. Each role is a library of
+# component classes (linked by tests and apps).
+foreach(role sim controllers planners)
+  add_subdirectory(${role})
+endforeach()

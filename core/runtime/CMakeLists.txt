@@ -1,6 +1,13 @@
 # ganglion::runtime — components, ports, wait-free buffers, graphs, executors,
 # telemetry. Knows nothing of robotics: port value types are template arguments.
 add_library(ganglion_runtime SHARED
+  component.cpp
+  component_type.cpp
+  deterministic_executor.cpp
+  graph.cpp
+  params.cpp
+  rate_group.cpp
+  text.cpp
   version.cpp)
 add_library(ganglion::runtime ALIAS ganglion_runtime)
 set_target_properties(ganglion_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME ganglion_runtime)

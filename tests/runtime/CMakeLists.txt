@@ -1,1 +1,16 @@
-# Runtime test suites, mirroring core/runtime.
+# Runtime test suites, mirroring core/runtime. Label 'rt' marks the suites
+# that the ThreadSanitizer build runs (buffers and executors).
+ganglion_add_test(NAME runtime_component_test SOURCES component_test.cpp
+  LIBS ganglion::runtime)
+ganglion_add_test(NAME runtime_params_test SOURCES params_test.cpp
+  LIBS ganglion::runtime)
+ganglion_add_test(NAME runtime_graph_test SOURCES graph_test.cpp
+  LIBS ganglion::runtime)
+ganglion_add_test(NAME runtime_channel_test SOURCES channel_test.cpp
+  LIBS ganglion::runtime LABELS rt)
+ganglion_add_test(NAME runtime_spsc_ring_test SOURCES spsc_ring_test.cpp
+  LIBS ganglion::runtime LABELS rt)
+ganglion_add_test(NAME runtime_latest_value_test SOURCES latest_value_test.cpp
+  LIBS ganglion::runtime LABELS rt)
+ganglion_add_test(NAME runtime_deterministic_executor_test SOURCES deterministic_executor_test.cpp
+  LIBS ganglion::runtime LABELS rt)

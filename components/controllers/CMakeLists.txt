@@ -1,0 +1,5 @@
+add_library(ganglion_controllers STATIC pd.cpp)
+add_library(ganglion::controllers ALIAS ganglion_controllers)
+target_include_directories(ganglion_controllers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/components>)
+target_link_libraries(ganglion_controllers PUBLIC ganglion::runtime ganglion::robotics)
+ganglion_strict_warnings(ganglion_controllers)

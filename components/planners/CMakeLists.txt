@@ -1,0 +1,5 @@
+add_library(ganglion_planners STATIC step.cpp)
+add_library(ganglion::planners ALIAS ganglion_planners)
+target_include_directories(ganglion_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/components>)
+target_link_libraries(ganglion_planners PUBLIC ganglion::runtime ganglion::robotics)
+ganglion_strict_warnings(ganglion_planners)

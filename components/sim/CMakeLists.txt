@@ -1,0 +1,5 @@
+add_library(ganglion_sim STATIC point_mass.cpp)
+add_library(ganglion::sim ALIAS ganglion_sim)
+target_include_directories(ganglion_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/components>)
+target_link_libraries(ganglion_sim PUBLIC ganglion::runtime ganglion::robotics)
+ganglion_strict_warnings(ganglion_sim)

@@ -1,0 +1,168 @@
+#include "runtime/component.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "runtime/errors.hpp"
+
+namespace ganglion {
+
+const char* to_string(State state) {
+  switch (state) {
+    case State::unconfigured: return "unconfigured";
+    case State::inactive: return "inactive";
+    case State::active: return "active";
+    case State::error: return "error";
+  }
+  return "?";
+}
+
+const char* to_string(LogLevel level) {
+  switch (level) {
+    case LogLevel::debug: return "debug";
+    case LogLevel::info: return "info";
+    case LogLevel::warning: return "warning";
+    case LogLevel::error: return "error";
+  }
+  return "?";
+}
+
+const char* to_string(ChannelKind kind) {
+  switch (kind) {
+    case ChannelKind::direct: return "direct";
+    case ChannelKind::latest: return "latest";
+    case ChannelKind::queue: return "queue";
+    case ChannelKind::delay: return "delay";
+  }
+  return "?";
+}
+
+PortBase::PortBase(Component* owner, std::string name, std::string doc, PortDirection direction,
+                   const char* type_name)
+    : owner_(owner),
+      name_(std::move(name)),
+      doc_(std::move(doc)),
+      direction_(direction),
+      type_name_(type_name) {
+  owner_->register_port(this);
+}
+
+std::int64_t PortBase::now_ns() const { return owner_->now_ns(); }
+
+std::string Component::label() const { return "component '" + name_ + "' (" + type_ + ")"; }
+
+void Component::set_identity(std::string name, std::string type) {
+  name_ = std::move(name);
+  type_ = std::move(type);
+}
+
+void Component::register_port(PortBase* port) {
+  for (const PortBase* p : ports_) {
+    if (p->name() == port->name()) {
+      throw ConfigError(type_ + ": two ports are named '" + port->name() + "'");
+    }
+  }
+  ports_.push_back(port);
+  if (port->direction() == PortDirection::input) {
+    inputs_.push_back(static_cast<InputBase*>(port));
+  } else {
+    outputs_.push_back(static_cast<OutputBase*>(port));
+  }
+}
+
+PortBase* Component::find_port(const std::string& name) const {
+  for (PortBase* p : ports_) {
+    if (p->name() == name) return p;
+  }
+  return nullptr;
+}
+
+bool Component::has_non_feedthrough_inputs() const {
+  for (const InputBase* in : inputs_) {
+    if (!in->options().feedthrough) return true;
+  }
+  return false;
+}
+
+void Component::require_state(State expected, const char* what) const {
+  const State now = state();
+  if (now != expected) {
+    throw LifecycleError(label() + ": cannot " + what + " from state '" + to_string(now) +
+                         "' (expected '" + to_string(expected) + "')");
+  }
+}
+
+void Component::configure(const Params& params) {
+  require_state(State::unconfigured, "configure");
+  try {
+    on_configure(params);
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    // Messages from Params already name the component; don't say it twice.
+    if (msg.find(label()) == 0) throw;
+    throw ConfigError(label() + ": " + msg);
+  } catch (const std::exception& e) {
+    throw ConfigError(label() + ": configure failed: " + e.what());
+  }
+  state_.store(State::inactive, std::memory_order_release);
+}
+
+void Component::activate() {
+  require_state(State::inactive, "activate");
+  fault_reason_[0] = '\0';
+  on_activate();
+  state_.store(State::active, std::memory_order_release);
+}
+
+void Component::deactivate() {
+  require_state(State::active, "deactivate");
+  on_deactivate();
+  state_.store(State::inactive, std::memory_order_release);
+}
+
+void Component::cleanup() {
+  require_state(State::inactive, "clean up");
+  on_cleanup();
+  state_.store(State::unconfigured, std::memory_order_release);
+}
+
+void Component::reset() {
+  require_state(State::error, "reset");
+  on_cleanup();
+  fault_reason_[0] = '\0';
+  state_.store(State::unconfigured, std::memory_order_release);
+}
+
+UpdateStatus Component::step(const Tick& tick) noexcept {
+  now_ns_ = tick.time_ns;
+  const UpdateStatus status = update(tick);
+  if (status == UpdateStatus::fault && state() != State::error) fault("update() reported a fault");
+  return state() == State::error ? UpdateStatus::fault : status;
+}
+
+void Component::step_advance(const Tick& tick) noexcept {
+  now_ns_ = tick.time_ns;
+  advance(tick);
+}
+
+void Component::fault(const char* reason) noexcept {
+  std::snprintf(fault_reason_, sizeof fault_reason_, "%s", reason);
+  state_.store(State::error, std::memory_order_release);
+  log(LogLevel::error, "fault: %s", reason);
+}
+
+void Component::log(LogLevel level, const char* format, ...) noexcept {
+  if (log_queue_ == nullptr) return;
+  LogRecord record;
+  record.time_ns = now_ns_;
+  record.component = name_.c_str();
+  record.level = level;
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(record.text, sizeof record.text, format, args);
+  va_end(args);
+  log_queue_->try_push(record);
+}
+
+}  // namespace ganglion

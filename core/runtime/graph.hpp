@@ -1,0 +1,152 @@
+#pragma once
+/// @file graph.hpp
+/// The flattened control graph: rate groups, components, connections, and
+/// the schedule the executors run.
+///
+/// Build a graph in this order: add_group(), add() components, configure
+/// them, connect() ports, tap() outputs for telemetry, then finalize().
+/// Every mistake is a GraphError that names the components and ports
+/// involved. finalize() creates the channels and computes, per rate group,
+/// the order in which components run (channels are made by connect()):
+///
+/// - Within a group, if an output of A feeds an input of B that has direct
+///   feedthrough (and the connection is not `delay`), A runs before B.
+///   Among components with no such constraint between them, the order in
+///   which they were added decides. This order is the same for every
+///   executor and every run.
+/// - A cycle of such edges is an algebraic loop and an error; break it with
+///   a `delay` connection, or declare the input without feedthrough (a
+///   plant whose outputs depend only on its state).
+/// - Connections between groups impose no order; they go through wait-free
+///   channels (latest: triple buffer; queue: SPSC ring).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/channel.hpp"
+#include "runtime/component.hpp"
+#include "runtime/errors.hpp"
+#include "runtime/telemetry.hpp"
+
+namespace ganglion {
+
+/// A rate group: a set of components updated together at one rate, on one
+/// thread in the real-time executor.
+struct RateGroupSpec {
+  std::string name;    ///< e.g. "control"
+  double rate_hz = 0;  ///< update rate, Hz (> 0)
+  int priority = 0;    ///< SCHED_FIFO priority (1..99); 0: normal scheduling
+  int cpu = -1;        ///< CPU to pin the thread to; -1: no affinity
+};
+
+/// Period of a group in integer nanoseconds: round(1e9 / rate_hz). Tick k is
+/// released at k * period, exactly, in every executor.
+std::int64_t period_ns(const RateGroupSpec& group);
+
+/// Connection policy (see channel.hpp).
+enum class ConnectionPolicy { latest, queue, delay };
+
+/// "latest", "queue", "delay".
+const char* to_string(ConnectionPolicy policy);
+
+/// How a connection delivers: policy and, for queues, capacity.
+struct ConnectionOptions {
+  ConnectionPolicy policy = ConnectionPolicy::latest;
+  std::size_t capacity = 0;  ///< queue only: samples held (>= 1)
+};
+
+/// One connection as declared.
+struct ConnectionInfo {
+  std::string from;  ///< "component.port" of the output
+  std::string to;    ///< "component.port" of the input
+  ConnectionOptions options;
+  ChannelKind kind = ChannelKind::direct;  ///< mechanism chosen by the graph
+  ChannelBase* channel = nullptr;          ///< owned by the graph
+};
+
+/// A rate group as the executors run it.
+struct ScheduledGroup {
+  RateGroupSpec spec;
+  std::int64_t period_ns = 0;
+  std::vector<Component*> order;                 ///< update order (see file comment)
+  std::vector<ChannelBase*> end_tick_channels;   ///< delay channels written in this group
+  std::unique_ptr<LogQueue> log;                 ///< the group's telemetry log queue
+};
+
+/// The control graph.
+class Graph {
+ public:
+  Graph() = default;
+  Graph(const Graph&) = delete;
+  Graph& operator=(const Graph&) = delete;
+
+  /// Adds a rate group. Names are unique; rate_hz > 0.
+  void add_group(RateGroupSpec spec);
+
+  /// Adds a component to a group and gives it its name and type.
+  Component& add(const std::string& name, const std::string& type,
+                 std::unique_ptr<Component> component, const std::string& group);
+
+  /// Connects output `from` ("component.port") to input `to`. Checks both
+  /// exist, directions, value types, that the input is not already fed, and
+  /// that `delay` stays within one group.
+  void connect(const std::string& from, const std::string& to, ConnectionOptions options = {});
+
+  /// A telemetry tap on an output: a queue of `capacity` samples that one
+  /// non-real-time thread drains with pop(). Full queues drop and count.
+  template <class T>
+  std::shared_ptr<QueueChannel<T>> tap(const std::string& output, std::size_t capacity);
+
+  /// Checks required inputs and computes the per-group order (detecting
+  /// zero-delay cycles). Call once, before running.
+  void finalize();
+  bool finalized() const { return finalized_; }
+
+  /// The component called `name`, or nullptr.
+  Component* find(const std::string& name) const;
+  /// All components, in the order they were added.
+  std::vector<Component*> components() const;
+  /// Name of the group of a component.
+  const std::string& group_of(const Component& c) const;
+  /// Declared connections.
+  const std::vector<ConnectionInfo>& connections() const { return connections_; }
+  /// Groups in declaration order, with their schedules (after finalize()).
+  std::vector<ScheduledGroup>& groups() { return groups_; }
+  const std::vector<ScheduledGroup>& groups() const { return groups_; }
+
+ private:
+  struct Node {
+    std::unique_ptr<Component> component;
+    std::size_t group = 0;
+  };
+  struct Endpoint {
+    std::size_t node = 0;
+    PortBase* port = nullptr;
+  };
+
+  Endpoint resolve(const std::string& endpoint, PortDirection expected,
+                   const std::string& connection) const;
+  std::size_t node_index(const Component& c) const;
+  void schedule_group(std::size_t group);
+  OutputBase& output_port(const std::string& output, const char* type_name) const;
+
+  std::vector<Node> nodes_;
+  std::vector<ScheduledGroup> groups_;
+  std::vector<ConnectionInfo> connections_;
+  std::vector<std::unique_ptr<ChannelBase>> channels_;
+  std::vector<std::shared_ptr<ChannelBase>> taps_;
+  bool finalized_ = false;
+};
+
+template <class T>
+std::shared_ptr<QueueChannel<T>> Graph::tap(const std::string& output, std::size_t capacity) {
+  auto& port = static_cast<Output<T>&>(output_port(output, port_type_name<T>()));
+  auto queue = std::make_shared<QueueChannel<T>>(capacity);
+  port.attach(queue.get());
+  taps_.push_back(queue);
+  return queue;
+}
+
+}  // namespace ganglion

@@ -1,0 +1,177 @@
+#include "runtime/params.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "runtime/errors.hpp"
+#include "runtime/text.hpp"
+
+namespace ganglion {
+
+const char* to_string(ParamType type) {
+  switch (type) {
+    case ParamType::boolean: return "bool";
+    case ParamType::integer: return "int";
+    case ParamType::real: return "real";
+    case ParamType::string: return "string";
+    case ParamType::real_vector: return "real[]";
+  }
+  return "?";
+}
+
+ParamType type_of(const ParamValue& value) {
+  return static_cast<ParamType>(value.index());  // variant order matches ParamType
+}
+
+std::string to_string(const ParamValue& value) {
+  std::ostringstream s;
+  s.precision(12);
+  std::visit(
+      [&](const auto& v) {
+        using V = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<V, bool>) {
+          s << (v ? "true" : "false");
+        } else if constexpr (std::is_same_v<V, std::string>) {
+          s << "'" << v << "'";
+        } else if constexpr (std::is_same_v<V, std::vector<double>>) {
+          s << "[";
+          for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+          s << "]";
+        } else {
+          s << v;
+        }
+      },
+      value);
+  return s.str();
+}
+
+Params& Params::set(const std::string& name, ParamValue value) {
+  values_[name] = std::move(value);
+  return *this;
+}
+
+bool Params::has(const std::string& name) const { return values_.count(name) != 0; }
+
+const ParamValue& Params::get(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) {
+    throw ConfigError(owner_ + ": parameter '" + name + "' is not set");
+  }
+  return it->second;
+}
+
+void Params::wrong_type(const std::string& name, ParamType expected) const {
+  const ParamValue& v = get(name);
+  throw ConfigError(owner_ + ": parameter '" + name + "' must be " + to_string(expected) +
+                    ", found " + to_string(type_of(v)) + " " + to_string(v));
+}
+
+bool Params::boolean(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (const bool* b = std::get_if<bool>(&v)) return *b;
+  wrong_type(name, ParamType::boolean);
+}
+
+std::int64_t Params::integer(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return *i;
+  wrong_type(name, ParamType::integer);
+}
+
+double Params::real(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  wrong_type(name, ParamType::real);
+}
+
+const std::string& Params::string(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  wrong_type(name, ParamType::string);
+}
+
+std::vector<double> Params::reals(const std::string& name,
+                                  std::optional<std::size_t> expected_size) const {
+  const ParamValue& v = get(name);
+  const auto* r = std::get_if<std::vector<double>>(&v);
+  if (r == nullptr) wrong_type(name, ParamType::real_vector);
+  if (expected_size && r->size() != *expected_size) {
+    throw ConfigError(owner_ + ": parameter '" + name + "' has " + std::to_string(r->size()) +
+                      " entries, expected " + std::to_string(*expected_size));
+  }
+  return *r;
+}
+
+namespace {
+
+// Coerces `value` to the spec's type where that loses nothing (int -> real,
+// int list -> real list); returns false if the types are incompatible.
+bool coerce(const ParamSpec& spec, ParamValue& value) {
+  const ParamType found = type_of(value);
+  if (found == spec.type) return true;
+  if (spec.type == ParamType::real && found == ParamType::integer) {
+    value = static_cast<double>(std::get<std::int64_t>(value));
+    return true;
+  }
+  return false;
+}
+
+void check_range(const ParamSpec& spec, double x, const std::string& owner,
+                 const std::string& where) {
+  if (std::isnan(x) || x < spec.min || x > spec.max) {
+    std::ostringstream s;
+    s.precision(12);
+    s << owner << ": parameter '" << spec.name << "'" << where << " must be in [" << spec.min
+      << ", " << spec.max << "]" << (spec.unit.empty() ? "" : " " + spec.unit) << ", found " << x;
+    throw ConfigError(s.str());
+  }
+}
+
+}  // namespace
+
+Params resolve_params(const std::vector<ParamSpec>& specs, const Params& given,
+                      const std::string& owner) {
+  std::vector<std::string> declared;
+  for (const auto& spec : specs) declared.push_back(spec.name);
+  for (const auto& [name, value] : given.values()) {
+    bool known = false;
+    for (const auto& d : declared) known = known || d == name;
+    if (!known) {
+      throw ConfigError(owner + ": unknown parameter '" + name + "'" + did_you_mean(name, declared));
+    }
+  }
+
+  Params out;
+  out.set_owner(owner);
+  for (const auto& spec : specs) {
+    ParamValue value;
+    if (given.has(spec.name)) {
+      value = given.values().at(spec.name);
+    } else if (spec.default_value) {
+      value = *spec.default_value;
+    } else {
+      throw ConfigError(owner + ": required parameter '" + spec.name + "' (" +
+                        to_string(spec.type) + (spec.unit.empty() ? "" : ", " + spec.unit) +
+                        ") is not set");
+    }
+    if (!coerce(spec, value)) {
+      throw ConfigError(owner + ": parameter '" + spec.name + "' must be " +
+                        to_string(spec.type) + ", found " + to_string(type_of(value)) + " " +
+                        to_string(value));
+    }
+    if (const auto* d = std::get_if<double>(&value)) check_range(spec, *d, owner, "");
+    if (const auto* i = std::get_if<std::int64_t>(&value)) {
+      check_range(spec, static_cast<double>(*i), owner, "");
+    }
+    if (const auto* r = std::get_if<std::vector<double>>(&value)) {
+      for (std::size_t k = 0; k < r->size(); ++k) {
+        check_range(spec, (*r)[k], owner, "[" + std::to_string(k) + "]");
+      }
+    }
+    out.set(spec.name, std::move(value));
+  }
+  return out;
+}
+
+}  // namespace ganglion

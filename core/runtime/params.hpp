@@ -1,0 +1,86 @@
+#pragma once
+/// @file params.hpp
+/// Component parameters: typed values, their declared specs (type, default,
+/// range, unit, doc), and validation against the specs with messages that
+/// name the component, the parameter, what was expected and what was found.
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace ganglion {
+
+/// The types a parameter can have.
+enum class ParamType { boolean, integer, real, string, real_vector };
+
+/// "bool", "int", "real", "string", "real[]".
+const char* to_string(ParamType type);
+
+/// One parameter value.
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
+
+/// The ParamType of a value.
+ParamType type_of(const ParamValue& value);
+
+/// Human-readable rendering of a value ("3.5", "[1, 2]", "'text'").
+std::string to_string(const ParamValue& value);
+
+/// Declaration of one parameter of a component type.
+struct ParamSpec {
+  std::string name;                         ///< e.g. "kp"
+  ParamType type = ParamType::real;         ///< value type
+  std::optional<ParamValue> default_value;  ///< none: the parameter is required
+  double min = -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and each element
+  double max = std::numeric_limits<double>::infinity();   ///< inclusive
+  std::string unit;                         ///< e.g. "N*m/rad"; empty if dimensionless
+  std::string doc;                          ///< one line
+};
+
+/// A set of named parameter values. Getters throw ConfigError naming the
+/// owner (set with set_owner, e.g. "controllers.pd 'arm'") on a missing
+/// parameter or a wrong type; integers are accepted where reals are asked.
+class Params {
+ public:
+  Params() = default;
+
+  /// Sets (or replaces) a value.
+  Params& set(const std::string& name, ParamValue value);
+  /// True if `name` has a value.
+  bool has(const std::string& name) const;
+  /// All values, by name.
+  const std::map<std::string, ParamValue>& values() const { return values_; }
+
+  bool boolean(const std::string& name) const;
+  std::int64_t integer(const std::string& name) const;
+  double real(const std::string& name) const;
+  const std::string& string(const std::string& name) const;
+  /// A real vector; if `expected_size` is given, its size must match.
+  std::vector<double> reals(const std::string& name,
+                            std::optional<std::size_t> expected_size = std::nullopt) const;
+
+  /// Used in error messages: "component 'name' (type)".
+  void set_owner(std::string owner) { owner_ = std::move(owner); }
+  const std::string& owner() const { return owner_; }
+
+ private:
+  const ParamValue& get(const std::string& name) const;
+  [[noreturn]] void wrong_type(const std::string& name, ParamType expected) const;
+
+  std::map<std::string, ParamValue> values_;
+  std::string owner_ = "component";
+};
+
+/// Checks `given` against `specs` and returns the complete set: every given
+/// name must be declared (unknown names are errors, with a did-you-mean),
+/// types must match (an integer is accepted for a real, a real vector of one
+/// element is not a real), numbers must lie in [min, max], and undeclared
+/// required parameters are errors. Missing optional ones get their defaults.
+/// `owner` prefixes every message.
+Params resolve_params(const std::vector<ParamSpec>& specs, const Params& given,
+                      const std::string& owner);
+
+}  // namespace ganglion

@@ -1,0 +1,64 @@
+#include "runtime/rate_group.hpp"
+
+#include <cstdio>
+#include <exception>
+
+namespace ganglion {
+
+GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick) noexcept {
+  GroupTickResult result;
+  for (Component* c : group.order) {
+    if (c->state() != State::active) continue;
+    for (InputBase* in : c->inputs()) in->pull();
+    if (c->step(tick) == UpdateStatus::fault) ++result.faults;
+    for (OutputBase* out : c->outputs()) out->flush();
+  }
+  for (Component* c : group.order) {
+    if (c->state() != State::active) continue;
+    for (InputBase* in : c->inputs()) {
+      if (!in->options().feedthrough) in->pull();
+    }
+    c->step_advance(tick);
+    if (c->state() == State::error) ++result.faults;
+    for (OutputBase* out : c->outputs()) out->flush();
+  }
+  for (ChannelBase* ch : group.end_tick_channels) ch->end_tick();
+  return result;
+}
+
+void activate_all(Graph& graph) {
+  std::vector<Component*> done;
+  try {
+    for (ScheduledGroup& g : graph.groups()) {
+      for (Component* c : g.order) {
+        c->activate();
+        done.push_back(c);
+      }
+    }
+  } catch (...) {
+    for (auto it = done.rbegin(); it != done.rend(); ++it) {
+      try {
+        (*it)->deactivate();
+      } catch (...) {
+      }
+    }
+    throw;
+  }
+}
+
+void deactivate_all(Graph& graph) noexcept {
+  auto& groups = graph.groups();
+  for (auto g = groups.rbegin(); g != groups.rend(); ++g) {
+    for (auto c = g->order.rbegin(); c != g->order.rend(); ++c) {
+      if ((*c)->state() != State::active) continue;
+      try {
+        (*c)->deactivate();
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "ganglion: %s: deactivate failed: %s\n", (*c)->label().c_str(),
+                     e.what());
+      }
+    }
+  }
+}
+
+}  // namespace ganglion

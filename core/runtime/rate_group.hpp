@@ -1,0 +1,36 @@
+#pragma once
+/// @file rate_group.hpp
+/// One tick of one rate group: the step every executor shares, so the
+/// deterministic and the real-time executors run a graph identically.
+
+#include <cstdint>
+
+#include "runtime/graph.hpp"
+
+namespace ganglion {
+
+/// What one tick of a group did.
+struct GroupTickResult {
+  std::uint32_t faults = 0;  ///< components that entered `error` during this tick
+};
+
+/// Runs tick `tick` of `group` (real-time safe):
+///  1. for each component in the group's order, if active: pull every
+///     input, update(), flush every output to its channels;
+///  2. for each active component, in the same order: pull the inputs
+///     without feedthrough, advance(), flush outputs;
+///  3. end the tick of the group's delay channels.
+/// A component that faults is left in `error` and is not updated again.
+GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick) noexcept;
+
+/// Activates every component of the graph, group by group in declaration
+/// order and within a group in its update order. If one throws, those
+/// already activated are deactivated again and the error is rethrown.
+void activate_all(Graph& graph);
+
+/// Deactivates every active component, in exactly the reverse of the
+/// activation order (actuators send their safe command here). Never throws:
+/// an exception from one component is reported and the rest still stop.
+void deactivate_all(Graph& graph) noexcept;
+
+}  // namespace ganglion

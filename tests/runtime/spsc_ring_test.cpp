@@ -1,0 +1,114 @@
+// SpscRing: single-threaded semantics, then a two-thread stress test that
+// catches lost, duplicated, reordered and torn items.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <random>
+#include <thread>
+
+#include "runtime/spsc_ring.hpp"
+#include "support/test_options.hpp"
+
+using ganglion::SpscRing;
+
+TEST_CASE("fill, overflow count, drain in order") {
+  SpscRing<int> ring(3);
+  CHECK(ring.capacity() == 3);
+  int out = 0;
+  CHECK_FALSE(ring.try_pop(out));
+  CHECK(ring.try_push(1));
+  CHECK(ring.try_push(2));
+  CHECK(ring.try_push(3));
+  CHECK_FALSE(ring.try_push(4));  // full: dropped, ring unchanged
+  CHECK_FALSE(ring.try_push(5));
+  CHECK(ring.dropped() == 2);
+  CHECK(ring.size_approx() == 3);
+  for (int expected = 1; expected <= 3; ++expected) {
+    REQUIRE(ring.try_pop(out));
+    CHECK(out == expected);
+  }
+  CHECK_FALSE(ring.try_pop(out));
+  CHECK(ring.pushed() == 3);
+}
+
+TEST_CASE("wrap-around keeps order over many laps (non-power-of-two capacity)") {
+  SpscRing<std::uint64_t> ring(5);
+  std::uint64_t next_in = 0, next_out = 0, out = 0;
+  std::mt19937_64 rng(ganglion::test::options().seed);
+  for (int step = 0; step < 100000; ++step) {
+    const int pushes = static_cast<int>(rng() % 7);
+    for (int i = 0; i < pushes; ++i) {
+      if (ring.try_push(next_in)) ++next_in;
+    }
+    const int pops = static_cast<int>(rng() % 7);
+    for (int i = 0; i < pops && ring.try_pop(out); ++i) {
+      REQUIRE(out == next_out);
+      ++next_out;
+    }
+    REQUIRE(ring.size_approx() <= 5);
+  }
+  CHECK(next_in > 100000);
+}
+
+TEST_CASE("front/pop give in-place access") {
+  SpscRing<int> ring(2);
+  CHECK(ring.front() == nullptr);
+  ring.try_push(7);
+  REQUIRE(ring.front() != nullptr);
+  CHECK(*ring.front() == 7);
+  ring.pop();
+  CHECK(ring.front() == nullptr);
+}
+
+namespace {
+// Every field derives from seq, so a torn copy shows as disagreement.
+struct Payload {
+  std::uint64_t seq = 0;
+  std::uint64_t inverse = ~0ull;
+  double values[6] = {};
+  static Payload make(std::uint64_t s) {
+    Payload p;
+    p.seq = s;
+    p.inverse = ~s;
+    for (int i = 0; i < 6; ++i) p.values[i] = static_cast<double>(s) * (i + 1);
+    return p;
+  }
+  bool consistent() const {
+    if (inverse != ~seq) return false;
+    for (int i = 0; i < 6; ++i) {
+      if (values[i] != static_cast<double>(seq) * (i + 1)) return false;
+    }
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("two-thread stress: nothing lost, duplicated, reordered or torn") {
+  const std::uint64_t n = ganglion::test::count_or(10'000'000);
+  // Capacity varies with the seed so different runs exercise different laps.
+  const std::size_t capacity = 64 + ganglion::test::options().seed % 961;
+  SpscRing<Payload> ring(capacity);
+  std::thread producer([&] {
+    for (std::uint64_t s = 1; s <= n; ++s) {
+      const Payload p = Payload::make(s);
+      while (!ring.try_push(p)) {
+      }
+    }
+  });
+  std::uint64_t expected = 1, torn = 0, out_of_order = 0;
+  Payload p;
+  while (expected <= n) {
+    if (!ring.try_pop(p)) continue;
+    if (!p.consistent()) ++torn;
+    if (p.seq != expected) ++out_of_order;
+    expected = p.seq + 1;
+  }
+  producer.join();
+  CHECK(torn == 0);
+  CHECK(out_of_order == 0);
+  CHECK(expected == n + 1);
+  CHECK_FALSE(ring.try_pop(p));
+  CHECK(ring.pushed() == n);
+  MESSAGE("transferred " << n << " items through a ring of " << capacity << "; drops while "
+                         << "retrying: " << ring.dropped());
+}
