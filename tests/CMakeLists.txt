@@ -10,6 +10,10 @@ target_include_directories(ganglion_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(ganglion_test_support PUBLIC doctest::doctest Threads::Threads)
 ganglion_strict_warnings(ganglion_test_support)
 
+# Suites labelled 'rt' (buffers, executors, the real-time paths) are also
+# collected in this target, which the ThreadSanitizer build compiles alone.
+add_custom_target(ganglion_rt_tests)
+
 # ganglion_add_test(NAME <name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
 # Builds one doctest executable and registers it with ctest.
 function(ganglion_add_test)
@@ -20,6 +24,9 @@ function(ganglion_add_test)
   add_test(NAME ${T_NAME} COMMAND ${T_NAME} ${T_ARGS})
   if(T_LABELS)
     set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+  if("rt" IN_LIST T_LABELS)
+    add_dependencies(ganglion_rt_tests ${T_NAME})
   endif()
 endfunction()
 

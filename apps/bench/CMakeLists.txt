@@ -14,3 +14,6 @@ function(ganglion_add_benchmark)
   target_link_libraries(${B_NAME} PRIVATE ganglion_bench_support ${B_LIBS})
   ganglion_strict_warnings(${B_NAME})
 endfunction()
+
+ganglion_add_benchmark(NAME ganglion-bench-buffers SOURCES buffers_bench.cpp
+  LIBS ganglion::runtime)

@@ -44,8 +44,18 @@ PortBase::PortBase(Component* owner, std::string name, std::string doc, PortDire
       name_(std::move(name)),
       doc_(std::move(doc)),
       direction_(direction),
-      type_name_(type_name) {
-  owner_->register_port(this);
+      type_name_(type_name) {}
+
+InputBase::InputBase(Component* owner, std::string name, std::string doc, const char* type_name,
+                     InputOptions options)
+    : PortBase(owner, std::move(name), std::move(doc), PortDirection::input, type_name),
+      options_(options) {
+  owner->register_port(this, this, nullptr);
+}
+
+OutputBase::OutputBase(Component* owner, std::string name, std::string doc, const char* type_name)
+    : PortBase(owner, std::move(name), std::move(doc), PortDirection::output, type_name) {
+  owner->register_port(this, nullptr, this);
 }
 
 std::int64_t PortBase::now_ns() const { return owner_->now_ns(); }
@@ -57,18 +67,15 @@ void Component::set_identity(std::string name, std::string type) {
   type_ = std::move(type);
 }
 
-void Component::register_port(PortBase* port) {
+void Component::register_port(PortBase* port, InputBase* input, OutputBase* output) {
   for (const PortBase* p : ports_) {
     if (p->name() == port->name()) {
       throw ConfigError(type_ + ": two ports are named '" + port->name() + "'");
     }
   }
   ports_.push_back(port);
-  if (port->direction() == PortDirection::input) {
-    inputs_.push_back(static_cast<InputBase*>(port));
-  } else {
-    outputs_.push_back(static_cast<OutputBase*>(port));
-  }
+  if (input != nullptr) inputs_.push_back(input);
+  if (output != nullptr) outputs_.push_back(output);
 }
 
 PortBase* Component::find_port(const std::string& name) const {

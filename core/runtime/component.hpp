@@ -122,8 +122,11 @@ class Component {
   void log(LogLevel level, const char* format, ...) noexcept __attribute__((format(printf, 3, 4)));
 
  private:
-  friend class PortBase;
-  void register_port(PortBase* port);
+  friend class InputBase;
+  friend class OutputBase;
+  // Called by the InputBase / OutputBase constructors (typed pointers are
+  // passed in, not downcast, since the port is still being constructed).
+  void register_port(PortBase* port, InputBase* input, OutputBase* output);
   void require_state(State expected, const char* what) const;
 
   std::string name_ = "unnamed";

@@ -87,9 +87,7 @@ class InputBase : public PortBase {
 
  protected:
   InputBase(Component* owner, std::string name, std::string doc, const char* type_name,
-            InputOptions options)
-      : PortBase(owner, std::move(name), std::move(doc), PortDirection::input, type_name),
-        options_(options) {}
+            InputOptions options);
 
  private:
   InputOptions options_;
@@ -108,8 +106,7 @@ class OutputBase : public PortBase {
                                                   std::size_t capacity) = 0;
 
  protected:
-  OutputBase(Component* owner, std::string name, std::string doc, const char* type_name)
-      : PortBase(owner, std::move(name), std::move(doc), PortDirection::output, type_name) {}
+  OutputBase(Component* owner, std::string name, std::string doc, const char* type_name);
 };
 
 /// An input port receiving values of type T.

@@ -21,7 +21,8 @@
 /// - Each side keeps a private cached copy of the other side's index and
 ///   re-reads the shared one only when the cache says full/empty, so in
 ///   steady state each operation touches one shared cache line.
-/// - Producer-owned and consumer-owned fields live on separate cache lines.
+/// - Producer-owned and consumer-owned fields live on separate cache lines;
+///   the drop counter has a line of its own.
 ///
 /// Memory ordering
 /// - Producer: write slot, then tail_.store(release): publishes the slot.
@@ -57,8 +58,8 @@ class SpscRing {
     if (tail - producer_.head_cache == capacity_) {
       producer_.head_cache = consumer_.head.load(std::memory_order_acquire);
       if (tail - producer_.head_cache == capacity_) {
-        producer_.dropped.store(producer_.dropped.load(std::memory_order_relaxed) + 1,
-                                std::memory_order_relaxed);  // producer-owned counter
+        dropped_.count.store(dropped_.count.load(std::memory_order_relaxed) + 1,
+                             std::memory_order_relaxed);  // producer-owned counter
         return false;
       }
     }
@@ -69,10 +70,13 @@ class SpscRing {
 
   /// Consumer: moves the oldest item into `out`. Returns false when empty.
   bool try_pop(T& out) noexcept {
-    const T* item = front();
-    if (item == nullptr) return false;
-    out = *item;
-    pop();
+    const std::uint64_t head = consumer_.head.load(std::memory_order_relaxed);  // own index
+    if (head == consumer_.tail_cache) {
+      consumer_.tail_cache = producer_.tail.load(std::memory_order_acquire);
+      if (head == consumer_.tail_cache) return false;
+    }
+    out = slots_[head & mask_];
+    consumer_.head.store(head + 1, std::memory_order_release);  // free the slot
     return true;
   }
 
@@ -104,7 +108,7 @@ class SpscRing {
 
   /// Items refused because the ring was full, since construction.
   std::uint64_t dropped() const noexcept {
-    return producer_.dropped.load(std::memory_order_relaxed);
+    return dropped_.count.load(std::memory_order_relaxed);
   }
 
   /// Items accepted since construction.
@@ -123,9 +127,13 @@ class SpscRing {
   const std::unique_ptr<T[]> slots_;
 
   struct alignas(kCacheLine) ProducerSide {
-    std::atomic<std::uint64_t> tail{0};     // written by producer only
-    std::uint64_t head_cache = 0;           // producer's copy of consumer.head
-    std::atomic<std::uint64_t> dropped{0};  // written by producer only
+    std::atomic<std::uint64_t> tail{0};  // written by producer only
+    std::uint64_t head_cache = 0;        // producer's copy of consumer.head
+  };
+  // On a line of its own: a producer retrying on a full ring bumps it on
+  // every attempt, and must not invalidate the line the consumer polls.
+  struct alignas(kCacheLine) DropCounter {
+    std::atomic<std::uint64_t> count{0};  // written by producer only
   };
   struct alignas(kCacheLine) ConsumerSide {
     std::atomic<std::uint64_t> head{0};  // written by consumer only
@@ -133,6 +141,7 @@ class SpscRing {
   };
   ProducerSide producer_;
   ConsumerSide consumer_;
+  DropCounter dropped_;
 };
 
 }  // namespace ganglion

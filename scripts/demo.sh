@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Quick start (a): install what is missing, build, run the main demo.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/deps.sh
+bash scripts/build.sh
+./build/apps/demo/ganglion-demo

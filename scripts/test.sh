@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Quick start (b): install what is missing, build, run every test:
+#   1. Release build, all doctest suites through ctest;
+#   2. the installed package: a consumer project built with find_package(ganglion);
+#   3. ThreadSanitizer build of the buffer and executor suites (ctest label 'rt');
+#   4. AddressSanitizer + UndefinedBehaviorSanitizer build of every suite.
+# Environment: SANITIZERS=0 skips 3 and 4; JOBS (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+JOBS=${JOBS:-2}
+step() { printf '\n== %s (%ds)\n' "$1" "$SECONDS"; }
+
+step "dependencies"
+bash scripts/deps.sh
+
+step "release build"
+bash scripts/build.sh
+step "release tests"
+ctest --test-dir build --output-on-failure
+
+step "install and build a consumer against the package"
+rm -rf build/install-test build/consumer
+cmake --install build --prefix "$root/build/install-test" >/dev/null
+cmake -S tests/package -B build/consumer -DCMAKE_PREFIX_PATH="$root/build/install-test" >/dev/null
+cmake --build build/consumer -j"$JOBS"
+./build/consumer/ganglion_consumer
+
+if [ "${SANITIZERS:-1}" != "0" ]; then
+  step "ThreadSanitizer build (buffers, executors)"
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGANGLION_SANITIZE=thread \
+        -DGANGLION_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-tsan -j"$JOBS" --target ganglion_rt_tests
+  step "ThreadSanitizer tests"
+  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+    ctest --test-dir build-tsan -L rt --output-on-failure
+
+  step "AddressSanitizer + UBSan build"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGANGLION_SANITIZE=address \
+        -DGANGLION_BUILD_BENCHMARKS=OFF >/dev/null
+  cmake --build build-asan -j"$JOBS"
+  step "AddressSanitizer + UBSan tests"
+  ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1" \
+    ctest --test-dir build-asan --output-on-failure
+fi
+step "all tests passed"
