@@ -23,9 +23,16 @@ set(GANGLION_SANITIZE "" CACHE STRING "Sanitizer build: '', 'thread' or 'address
 include(GNUInstallDirs)
 include(cmake/GanglionWarnings.cmake)
 include(cmake/GanglionSanitizers.cmake)
+include(cmake/GanglionPlugin.cmake)
 
-# Shared libraries find each other and the plugins through a relative RPATH.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The build tree mirrors the install layout: libraries in lib/, standard
+# plugins in lib/ganglion/plugins/ (found next to the runtime library),
+# programs in bin/. Installed binaries find the libraries through RPATH.
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(GANGLION_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/ganglion/plugins)
+set(GANGLION_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/ganglion/plugins)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../..")
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

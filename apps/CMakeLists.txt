@@ -1,4 +1,5 @@
 # Command-line apps, demos and benchmarks.
+add_subdirectory(ganglion)
 add_subdirectory(demo)
 if(GANGLION_BUILD_BENCHMARKS)
   add_subdirectory(bench)

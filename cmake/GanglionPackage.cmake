@@ -17,4 +17,5 @@ write_basic_package_version_file(
 install(FILES
   ${PROJECT_BINARY_DIR}/ganglionConfig.cmake
   ${PROJECT_BINARY_DIR}/ganglionConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/GanglionPlugin.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ganglion)

@@ -17,7 +17,7 @@ Component& instantiate(Graph& graph, const ComponentType& type, const std::strin
   }
   if (!made) throw ConfigError(owner + ": factory returned no component");
   const Params params = resolve_params(type.params, given, owner);
-  Component& c = graph.add(name, type.name, std::move(made), group);
+  Component& c = graph.add(name, type.name, std::move(made), group, type.library);
   c.configure(params);
   return c;
 }

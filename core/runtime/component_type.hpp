@@ -16,6 +16,10 @@ namespace ganglion {
 
 /// Everything needed to make and describe components of one type.
 struct ComponentType {
+  /// Keeps the plugin library that holds the factory's code loaded for as
+  /// long as this type, or a component made from it, exists. Declared
+  /// first so that it is released last. Empty for built-in types.
+  std::shared_ptr<const void> library;
   std::string name;                ///< role-prefixed: "controllers.pd"
   std::string doc;                 ///< one line
   std::vector<ParamSpec> params;   ///< declared parameters
@@ -28,7 +32,7 @@ struct ComponentType {
 ///     static std::vector<ParamSpec> param_specs();
 template <class C>
 ComponentType component_type() {
-  return ComponentType{C::kType, C::kDoc, C::param_specs(),
+  return ComponentType{nullptr, C::kType, C::kDoc, C::param_specs(),
                        [] { return std::unique_ptr<Component>(std::make_unique<C>()); }};
 }
 

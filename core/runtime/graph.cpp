@@ -61,7 +61,8 @@ void Graph::add_group(RateGroupSpec spec) {
 }
 
 Component& Graph::add(const std::string& name, const std::string& type,
-                      std::unique_ptr<Component> component, const std::string& group) {
+                      std::unique_ptr<Component> component, const std::string& group,
+                      std::shared_ptr<const void> keep_alive) {
   if (finalized_) throw GraphError("graph: cannot add component '" + name + "' after finalize()");
   if (!component) throw GraphError("graph: component '" + name + "' (" + type + ") is null");
   if (find(name) != nullptr) throw GraphError("graph: two components are named '" + name + "'");
@@ -82,7 +83,7 @@ Component& Graph::add(const std::string& name, const std::string& type,
   }
   component->set_identity(name, type);
   component->set_log_queue(groups_[index].log.get());
-  nodes_.push_back(Node{std::move(component), index});
+  nodes_.push_back(Node{std::move(keep_alive), std::move(component), index});
   return *nodes_.back().component;
 }
 
@@ -202,6 +203,16 @@ OutputBase& Graph::output_port(const std::string& output, const char* type_name)
                      ", tap expects " + type_name);
   }
   return static_cast<OutputBase&>(*e.port);
+}
+
+std::unique_ptr<RecordingTap> Graph::record(const std::string& output, std::size_t capacity) {
+  const Endpoint e = resolve(output, PortDirection::output, "record " + output);
+  auto tap = static_cast<OutputBase&>(*e.port).make_recording_tap(capacity);
+  if (!tap) {
+    throw GraphError("record '" + output + "': values of type " + e.port->type_name() +
+                     " cannot be recorded (the type has no visit_fields())");
+  }
+  return tap;
 }
 
 void Graph::finalize() {

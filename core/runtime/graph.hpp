@@ -86,8 +86,10 @@ class Graph {
   void add_group(RateGroupSpec spec);
 
   /// Adds a component to a group and gives it its name and type.
+  /// `keep_alive` (the plugin library it came from) outlives the component.
   Component& add(const std::string& name, const std::string& type,
-                 std::unique_ptr<Component> component, const std::string& group);
+                 std::unique_ptr<Component> component, const std::string& group,
+                 std::shared_ptr<const void> keep_alive = nullptr);
 
   /// Connects output `from` ("component.port") to input `to`. Checks both
   /// exist, directions, value types, that the input is not already fed, and
@@ -98,6 +100,11 @@ class Graph {
   /// non-real-time thread drains with pop(). Full queues drop and count.
   template <class T>
   std::shared_ptr<QueueChannel<T>> tap(const std::string& output, std::size_t capacity);
+
+  /// A recording tap on an output (CSV through RecordingTap::drain), owned
+  /// by the caller, who must keep the graph alive while using it. Throws if
+  /// the output's type cannot be recorded.
+  std::unique_ptr<RecordingTap> record(const std::string& output, std::size_t capacity);
 
   /// Checks required inputs and computes the per-group order (detecting
   /// zero-delay cycles). Call once, before running.
@@ -118,6 +125,7 @@ class Graph {
 
  private:
   struct Node {
+    std::shared_ptr<const void> keep_alive;  // released after the component
     std::unique_ptr<Component> component;
     std::size_t group = 0;
   };

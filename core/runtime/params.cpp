@@ -130,6 +130,22 @@ void check_range(const ParamSpec& spec, double x, const std::string& owner,
 
 }  // namespace
 
+void check_param(const ParamSpec& spec, ParamValue& value, const std::string& owner) {
+  if (!coerce(spec, value)) {
+    throw ConfigError(owner + ": parameter '" + spec.name + "' must be " + to_string(spec.type) +
+                      ", found " + to_string(type_of(value)) + " " + to_string(value));
+  }
+  if (const auto* d = std::get_if<double>(&value)) check_range(spec, *d, owner, "");
+  if (const auto* i = std::get_if<std::int64_t>(&value)) {
+    check_range(spec, static_cast<double>(*i), owner, "");
+  }
+  if (const auto* r = std::get_if<std::vector<double>>(&value)) {
+    for (std::size_t k = 0; k < r->size(); ++k) {
+      check_range(spec, (*r)[k], owner, "[" + std::to_string(k) + "]");
+    }
+  }
+}
+
 Params resolve_params(const std::vector<ParamSpec>& specs, const Params& given,
                       const std::string& owner) {
   std::vector<std::string> declared;
@@ -155,20 +171,7 @@ Params resolve_params(const std::vector<ParamSpec>& specs, const Params& given,
                         to_string(spec.type) + (spec.unit.empty() ? "" : ", " + spec.unit) +
                         ") is not set");
     }
-    if (!coerce(spec, value)) {
-      throw ConfigError(owner + ": parameter '" + spec.name + "' must be " +
-                        to_string(spec.type) + ", found " + to_string(type_of(value)) + " " +
-                        to_string(value));
-    }
-    if (const auto* d = std::get_if<double>(&value)) check_range(spec, *d, owner, "");
-    if (const auto* i = std::get_if<std::int64_t>(&value)) {
-      check_range(spec, static_cast<double>(*i), owner, "");
-    }
-    if (const auto* r = std::get_if<std::vector<double>>(&value)) {
-      for (std::size_t k = 0; k < r->size(); ++k) {
-        check_range(spec, (*r)[k], owner, "[" + std::to_string(k) + "]");
-      }
-    }
+    check_param(spec, value, owner);
     out.set(spec.name, std::move(value));
   }
   return out;

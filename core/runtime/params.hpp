@@ -74,6 +74,11 @@ class Params {
   std::string owner_ = "component";
 };
 
+/// Checks one value against its spec, converting where nothing is lost
+/// (an integer for a real): type, then range ([min, max] for numbers and for
+/// each element of a vector). Throws ConfigError prefixed with `owner`.
+void check_param(const ParamSpec& spec, ParamValue& value, const std::string& owner);
+
 /// Checks `given` against `specs` and returns the complete set: every given
 /// name must be declared (unknown names are errors, with a did-you-mean),
 /// types must match (an integer is accepted for a real, a real vector of one

@@ -18,6 +18,7 @@
 
 #include "runtime/channel.hpp"
 #include "runtime/port_type.hpp"
+#include "runtime/recorder.hpp"
 #include "runtime/sample.hpp"
 
 namespace ganglion {
@@ -104,6 +105,9 @@ class OutputBase : public PortBase {
   /// must carry the same value type (the graph has checked type_name()).
   virtual std::unique_ptr<ChannelBase> connect_to(InputBase& input, ChannelKind kind,
                                                   std::size_t capacity) = 0;
+  /// Graph: a recording tap of `capacity` samples attached to this output,
+  /// or nullptr if the value type is not Recordable (configuration time).
+  virtual std::unique_ptr<RecordingTap> make_recording_tap(std::size_t capacity) = 0;
 
  protected:
   OutputBase(Component* owner, std::string name, std::string doc, const char* type_name);
@@ -192,6 +196,16 @@ class Output final : public OutputBase {
     attach(channel.get());
     static_cast<Input<T>&>(input).attach(channel.get());
     return channel;
+  }
+  std::unique_ptr<RecordingTap> make_recording_tap(std::size_t capacity) override {
+    if constexpr (Recordable<T>) {
+      auto tap = std::make_unique<TypedRecordingTap<T>>(capacity);
+      attach(&tap->channel());
+      return tap;
+    } else {
+      (void)capacity;
+      return nullptr;
+    }
   }
 
   /// Graph: add a channel that receives every published sample

@@ -30,6 +30,15 @@ struct JointCommand {
     qddot.setZero(n);
     effort.setZero(n);
   }
+
+  /// Fields in a fixed order, for recorders and bridges.
+  template <class F>
+  void visit_fields(F&& f) const {
+    f("q", q);
+    f("qdot", qdot);
+    f("qddot", qddot);
+    f("effort", effort);
+  }
 };
 
 /// Joint efforts commanded to actuators: torques for revolute joints (N*m),
@@ -46,6 +55,12 @@ struct JointEffort {
 
   /// Number of joints.
   int size() const { return static_cast<int>(tau.size()); }
+
+  /// Fields in a fixed order, for recorders and bridges.
+  template <class F>
+  void visit_fields(F&& f) const {
+    f("tau", tau);
+  }
 };
 
 }  // namespace ganglion

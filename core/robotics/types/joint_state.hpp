@@ -29,6 +29,14 @@ struct JointState {
     qdot.setZero(n);
     effort.setZero(n);
   }
+
+  /// Fields in a fixed order, for recorders and bridges.
+  template <class F>
+  void visit_fields(F&& f) const {
+    f("q", q);
+    f("qdot", qdot);
+    f("effort", effort);
+  }
 };
 
 }  // namespace ganglion

@@ -1,0 +1,279 @@
+#include "cli.hpp"
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "runtime/deterministic_executor.hpp"
+#include "runtime/errors.hpp"
+#include "runtime/graph_builder.hpp"
+#include "runtime/graph_loader.hpp"
+
+namespace ganglion::cli {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kOk = 0;
+constexpr int kUserError = 1;
+constexpr int kUsageError = 2;
+
+const char* kUsage =
+    "usage: ganglion <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run FILE     run a graph (--deterministic: simulated clock, as fast as possible)\n"
+    "  check FILE   validate a graph without running it\n"
+    "  list         list every component type the plugins provide\n"
+    "  graph FILE   print the flattened graph as Graphviz DOT\n"
+    "\n"
+    "'ganglion <command> --help' describes a command's options.\n";
+
+/// A usage error: bad options for a command.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Parsed {
+  po::variables_map vars;
+  bool help = false;
+};
+
+Parsed parse(const std::vector<std::string>& args, const po::options_description& options,
+             const po::positional_options_description& positional, const std::string& usage,
+             std::ostream& out) {
+  Parsed p;
+  try {
+    po::store(po::command_line_parser(args).options(options).positional(positional).run(), p.vars);
+    po::notify(p.vars);
+  } catch (const po::error& e) {
+    throw UsageError(std::string(e.what()) + "\n" + usage);
+  }
+  if (p.vars.count("help")) {
+    out << usage << "\n" << options;
+    p.help = true;
+  }
+  return p;
+}
+
+po::options_description graph_options(const std::string& title) {
+  po::options_description o(title);
+  o.add_options()("help,h", "show this help")(
+      "file", po::value<std::string>(), "graph config (YAML)")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "override a parameter: component.param=value (repeatable)")(
+      "plugin-path", po::value<std::vector<std::string>>()->composing(),
+      "extra directory to search for plugins (repeatable)");
+  return o;
+}
+
+std::vector<std::string> list_of(const po::variables_map& v, const char* key) {
+  return v.count(key) ? v[key].as<std::vector<std::string>>() : std::vector<std::string>{};
+}
+
+GraphSpec load_spec(const po::variables_map& v, const std::string& usage) {
+  if (!v.count("file")) throw UsageError("a graph FILE is required\n" + usage);
+  GraphSpec spec = load_graph_spec(v["file"].as<std::string>(), list_of(v, "set"));
+  for (const auto& d : list_of(v, "plugin-path")) spec.plugin_path.push_back(fs::absolute(d));
+  return spec;
+}
+
+int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
+  const std::string usage = "usage: ganglion check FILE [--set component.param=value]...";
+  auto options = graph_options("check options");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  const Parsed p = parse(args, options, pos, usage, out);
+  if (p.help) return kOk;
+  const GraphSpec spec = load_spec(p.vars, usage);
+  PluginRegistry registry;
+  const auto graph = build_graph(spec, registry);
+  out << spec.file.string() << ": ok: " << spec.components.size() << " components in "
+      << spec.threads.size() << " threads, " << spec.connections.size() << " connections, "
+      << spec.composites.size() << " composites, " << registry.plugins().size() << " plugins\n";
+  for (const ScheduledGroup& g : graph->groups()) {
+    out << "  thread " << g.spec.name << " (" << g.spec.rate_hz << " Hz):";
+    for (const Component* c : g.order) out << " " << c->name();
+    out << "\n";
+  }
+  return kOk;
+}
+
+int cmd_graph(const std::vector<std::string>& args, std::ostream& out) {
+  const std::string usage = "usage: ganglion graph FILE [--set component.param=value]...";
+  auto options = graph_options("graph options");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  const Parsed p = parse(args, options, pos, usage, out);
+  if (p.help) return kOk;
+  const GraphSpec spec = load_spec(p.vars, usage);
+  PluginRegistry registry;
+  build_graph(spec, registry);  // draw only graphs that check
+  print_dot(spec, out);
+  return kOk;
+}
+
+int cmd_list(const std::vector<std::string>& args, std::ostream& out) {
+  const std::string usage = "usage: ganglion list [--plugin-path DIR]...";
+  po::options_description options("list options");
+  options.add_options()("help,h", "show this help")(
+      "plugin-path", po::value<std::vector<std::string>>()->composing(),
+      "directory of plugins to list (repeatable; default: the standard plugin directories)");
+  const Parsed p = parse(args, options, {}, usage, out);
+  if (p.help) return kOk;
+  PluginRegistry registry;
+  std::vector<fs::path> dirs;
+  for (const auto& d : list_of(p.vars, "plugin-path")) dirs.emplace_back(d);
+  if (dirs.empty()) dirs = registry.default_search_path();
+  for (const fs::path& dir : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() == ".so") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) registry.load(f);
+  }
+  for (const LoadedPlugin& pl : registry.plugins()) {
+    out << "plugin " << pl.name << " " << pl.version << " (" << pl.path.string() << ")\n";
+  }
+  out << "\n";
+  print_types(registry, out);
+  return kOk;
+}
+
+void drain_logs(Graph& graph, std::ostream& err) {
+  for (ScheduledGroup& g : graph.groups()) {
+    LogRecord r;
+    while (g.log->try_pop(r)) {
+      err << std::fixed << std::setprecision(3) << "[" << static_cast<double>(r.time_ns) * 1e-9
+          << " " << g.spec.name << " " << r.component << " " << to_string(r.level) << "] "
+          << r.text << "\n";
+    }
+  }
+}
+
+int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const std::string usage =
+      "usage: ganglion run FILE --deterministic --duration S [--set component.param=value]...\n"
+      "                        [--record component.port=FILE.csv]...";
+  auto options = graph_options("run options");
+  options.add_options()("deterministic", "run every thread in this one on a simulated clock")(
+      "duration", po::value<double>(), "seconds to run (simulated time with --deterministic)")(
+      "record", po::value<std::vector<std::string>>()->composing(),
+      "record an output to CSV: component.port=FILE.csv (repeatable)");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  const Parsed p = parse(args, options, pos, usage, out);
+  if (p.help) return kOk;
+  if (!p.vars.count("deterministic")) {
+    throw UsageError("only --deterministic runs are available in this build\n" + usage);
+  }
+  if (!p.vars.count("duration")) throw UsageError("--deterministic needs --duration S\n" + usage);
+  const double duration = p.vars["duration"].as<double>();
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw UsageError("--duration must be a positive number of seconds");
+  }
+  const GraphSpec spec = load_spec(p.vars, usage);
+  PluginRegistry registry;
+  // Graph before taps, so the taps (and their files) go first.
+  const auto graph = build_graph(spec, registry);
+
+  struct Recording {
+    std::string port;
+    std::unique_ptr<RecordingTap> tap;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file{nullptr, &std::fclose};
+  };
+  std::vector<Recording> recordings;
+  double fastest_hz = 0;
+  for (const auto& g : spec.threads) fastest_hz = std::max(fastest_hz, g.rate_hz);
+  const auto capacity = static_cast<std::size_t>(std::min(1e6, std::ceil(fastest_hz * 0.5)) + 16);
+  for (const std::string& r : list_of(p.vars, "record")) {
+    const auto eq = r.find('=');
+    if (eq == std::string::npos) throw UsageError("--record needs component.port=FILE.csv, got '" + r + "'");
+    Recording rec;
+    rec.port = r.substr(0, eq);
+    rec.tap = graph->record(rec.port, capacity);
+    const std::string path = r.substr(eq + 1);
+    rec.file.reset(std::fopen(path.c_str(), "w"));
+    if (!rec.file) throw ConfigError("--record " + r + ": cannot open '" + path + "' for writing");
+    recordings.push_back(std::move(rec));
+  }
+
+  DeterministicExecutor exec(*graph);
+  const auto wall0 = std::chrono::steady_clock::now();
+  exec.start();
+  // Slices of at most 0.25 s of simulated time, draining taps and logs between them.
+  const auto total = static_cast<std::int64_t>(std::llround(duration * 1e9));
+  RunStatus status;
+  while (exec.now_ns() < total && !status.faulted) {
+    const RunStatus s = exec.run_for(std::min<std::int64_t>(250'000'000, total - exec.now_ns()));
+    status.ticks += s.ticks;
+    status.faulted = s.faulted;
+    status.fault = s.fault;
+    for (auto& rec : recordings) rec.tap->drain(rec.file.get());
+    drain_logs(*graph, err);
+  }
+  exec.stop();
+  drain_logs(*graph, err);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  out << spec.file.string() << ": ran " << status.ticks << " ticks, " << exec.now_ns() * 1e-9
+      << " s simulated in " << wall << " s (" << (wall > 0 ? exec.now_ns() * 1e-9 / wall : 0)
+      << "x real time)\n";
+  for (std::size_t i = 0; i < graph->groups().size(); ++i) {
+    out << "  thread " << graph->groups()[i].spec.name << ": " << exec.tick_counts()[i]
+        << " ticks\n";
+  }
+  for (auto& rec : recordings) {
+    if (rec.tap->dropped() > 0) {
+      err << "ganglion: record " << rec.port << ": " << rec.tap->dropped() << " samples dropped\n";
+    }
+  }
+  if (status.faulted) {
+    err << "ganglion: run stopped: " << status.fault
+        << " (all components deactivated: the safe state)\n";
+    return kUserError;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  if (argc < 2) {
+    err << kUsage;
+    return kUsageError;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "--help" || command == "-h" || command == "help") {
+      out << kUsage;
+      return kOk;
+    }
+    if (command == "run") return cmd_run(args, out, err);
+    if (command == "check") return cmd_check(args, out);
+    if (command == "list") return cmd_list(args, out);
+    if (command == "graph") return cmd_graph(args, out);
+    err << "ganglion: unknown command '" << command << "'\n" << kUsage;
+    return kUsageError;
+  } catch (const UsageError& e) {
+    err << "ganglion " << command << ": " << e.what() << "\n";
+    return kUsageError;
+  } catch (const std::exception& e) {
+    err << "ganglion " << command << ": " << e.what() << "\n";
+    return kUserError;
+  }
+}
+
+}  // namespace ganglion::cli

@@ -1,0 +1,102 @@
+// `ganglion list` and `ganglion graph` output.
+#include <cmath>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <set>
+
+#include "cli.hpp"
+#include "runtime/component.hpp"
+
+namespace ganglion::cli {
+
+void print_types(const PluginRegistry& registry, std::ostream& out) {
+  for (const std::string& name : registry.type_names()) {
+    const ComponentType& t = registry.type(name);
+    out << name << " — " << t.doc << "\n";
+    // Ports are members: make one (unconfigured) instance to read them.
+    const std::unique_ptr<Component> c = t.factory();
+    for (const PortBase* p : c->ports()) {
+      out << "  " << (p->direction() == PortDirection::input ? "in  " : "out ") << p->name() << ": "
+          << p->type_name();
+      if (p->direction() == PortDirection::input) {
+        const auto& o = static_cast<const InputBase*>(p)->options();
+        if (!o.required) out << " (optional)";
+        if (!o.feedthrough) out << " (no feedthrough)";
+      }
+      out << " — " << p->doc() << "\n";
+    }
+    for (const ParamSpec& s : t.params) {
+      out << "  param " << s.name << ": " << to_string(s.type);
+      out << (s.default_value ? " = " + to_string(*s.default_value) : std::string(" (required)"));
+      if (std::isfinite(s.min) || std::isfinite(s.max)) {
+        out << " in [" << s.min << ", " << s.max << "]";
+      }
+      if (!s.unit.empty()) out << " " << s.unit;
+      out << " — " << s.doc << "\n";
+    }
+  }
+}
+
+namespace {
+
+const char* kPalette[] = {"#cfe2f3", "#d9ead3", "#fff2cc", "#f4cccc", "#d9d2e9", "#fce5cd"};
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+std::string cluster_id(const std::string& scoped) {
+  std::string id = "cluster_";
+  for (char c : scoped) id += (c == '.' || c == '-') ? '_' : c;
+  return id;
+}
+
+}  // namespace
+
+void print_dot(const GraphSpec& spec, std::ostream& out) {
+  std::map<std::string, const char*> colour;
+  for (std::size_t i = 0; i < spec.threads.size(); ++i) {
+    colour[spec.threads[i].name] = kPalette[i % (sizeof kPalette / sizeof *kPalette)];
+  }
+  out << "digraph ganglion {\n  rankdir=LR;\n  node [shape=box, style=\"rounded,filled\"];\n";
+  // Composites as nested clusters: walk scopes by prefix.
+  std::set<std::string> composites;
+  for (const auto& c : spec.composites) composites.insert(c.name);
+  std::function<void(const std::string&, int)> emit = [&](const std::string& scope, int depth) {
+    const std::string indent(2 * depth + 2, ' ');
+    for (const ComponentSpec& c : spec.components) {
+      std::string parent;
+      for (std::size_t i = 0; i < c.scope.size(); ++i) parent += (i ? "." : "") + c.scope[i];
+      if (parent != scope) continue;
+      out << indent << quoted(c.name) << " [label=" << quoted(c.name + "\\n" + c.type)
+          << ", fillcolor=" << quoted(colour[c.thread]) << "];\n";
+    }
+    for (const std::string& comp : composites) {
+      const auto dot = comp.rfind('.');
+      const std::string parent = dot == std::string::npos ? "" : comp.substr(0, dot);
+      if (parent != scope) continue;
+      out << indent << "subgraph " << cluster_id(comp) << " {\n"
+          << indent << "  label=" << quoted(comp) << "; style=rounded;\n";
+      emit(comp, depth + 1);
+      out << indent << "}\n";
+    }
+  };
+  emit("", 0);
+  for (const ConnectionSpec& c : spec.connections) {
+    const auto a = c.from.rfind('.');
+    const auto b = c.to.rfind('.');
+    std::string label = c.from.substr(a + 1) + " -> " + c.to.substr(b + 1);
+    if (c.options.policy != ConnectionPolicy::latest) label += " [" + to_string(c.options) + "]";
+    out << "  " << quoted(c.from.substr(0, a)) << " -> " << quoted(c.to.substr(0, b))
+        << " [label=" << quoted(label)
+        << (c.options.policy == ConnectionPolicy::delay ? ", style=dashed" : "") << "];\n";
+  }
+  out << "  subgraph cluster_threads {\n    label=\"threads\"; style=dotted;\n";
+  for (const auto& t : spec.threads) {
+    out << "    " << quoted("thread " + t.name) << " [label="
+        << quoted(t.name + "\\n" + std::to_string(static_cast<long long>(t.rate_hz)) + " Hz")
+        << ", fillcolor=" << quoted(colour[t.name]) << "];\n";
+  }
+  out << "  }\n}\n";
+}
+
+}  // namespace ganglion::cli

@@ -1,0 +1,143 @@
+#include "runtime/graph_builder.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "runtime/component_type.hpp"
+#include "runtime/errors.hpp"
+#include "runtime/text.hpp"
+
+namespace ganglion {
+
+namespace {
+
+[[noreturn]] void fail_at(const SourceLocation& where, const std::string& message) {
+  throw ConfigError(where.str() + ": " + message);
+}
+
+bool parse_real(const std::string& text, double& out) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
+}
+
+bool parse_integer(const std::string& text, std::int64_t& out) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::string as_written(const RawParam& raw) {
+  if (!raw.is_list) return "'" + raw.scalar + "'";
+  std::string s = "[";
+  for (std::size_t i = 0; i < raw.list.size(); ++i) s += (i ? ", " : "") + raw.list[i];
+  return s + "]";
+}
+
+}  // namespace
+
+ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::string& owner) {
+  const std::string head = owner + ": parameter '" + spec.name + "' must be ";
+  const std::string found = ", found " + as_written(raw);
+  ParamValue value;
+  if (spec.type == ParamType::real_vector) {
+    if (!raw.is_list) fail_at(raw.where, head + "a list of numbers" + found);
+    std::vector<double> v;
+    for (const auto& item : raw.list) {
+      double x = 0;
+      if (!parse_real(item, x)) fail_at(raw.where, head + "a list of numbers" + found);
+      v.push_back(x);
+    }
+    value = std::move(v);
+  } else {
+    if (raw.is_list) fail_at(raw.where, head + "a single " + to_string(spec.type) + found);
+    switch (spec.type) {
+      case ParamType::boolean:
+        if (raw.scalar != "true" && raw.scalar != "false") {
+          fail_at(raw.where, head + "true or false" + found);
+        }
+        value = raw.scalar == "true";
+        break;
+      case ParamType::integer: {
+        std::int64_t i = 0;
+        if (!parse_integer(raw.scalar, i)) fail_at(raw.where, head + "an integer" + found);
+        value = i;
+        break;
+      }
+      case ParamType::real: {
+        double x = 0;
+        if (!parse_real(raw.scalar, x)) fail_at(raw.where, head + "a number" + found);
+        value = x;
+        break;
+      }
+      case ParamType::string: value = raw.scalar; break;
+      case ParamType::real_vector: break;  // handled above
+    }
+  }
+  try {
+    check_param(spec, value, owner);
+  } catch (const ConfigError& e) {
+    fail_at(raw.where, e.what());
+  }
+  return value;
+}
+
+std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry) {
+  const std::string top = spec.file.string();
+  for (const std::string& plugin : spec.plugins) {
+    try {
+      registry.load(registry.find(plugin, spec.plugin_path));
+    } catch (const ConfigError& e) {
+      throw ConfigError(top + ": " + e.what());
+    }
+  }
+
+  auto graph = std::make_unique<Graph>();
+  for (const RateGroupSpec& t : spec.threads) graph->add_group(t);
+
+  for (const ComponentSpec& c : spec.components) {
+    const std::string owner = "component '" + c.name + "' (" + c.type + ")";
+    const ComponentType* type = nullptr;
+    try {
+      type = &registry.type(c.type);
+    } catch (const ConfigError& e) {
+      fail_at(c.where, "component '" + c.name + "': " + e.what());
+    }
+    Params given;
+    for (const auto& [name, raw] : c.params) {
+      const ParamSpec* ps = nullptr;
+      std::vector<std::string> declared;
+      for (const ParamSpec& s : type->params) {
+        declared.push_back(s.name);
+        if (s.name == name) ps = &s;
+      }
+      if (ps == nullptr) {
+        std::string list;
+        for (const auto& d : declared) list += (list.empty() ? "" : ", ") + d;
+        fail_at(raw.where, owner + ": unknown parameter '" + name + "'" +
+                               did_you_mean(name, declared) +
+                               "; its parameters are: " + (list.empty() ? "none" : list));
+      }
+      given.set(name, convert_param(raw, *ps, owner));
+    }
+    try {
+      instantiate(*graph, *type, c.name, c.thread, given);
+    } catch (const ConfigError& e) {
+      fail_at(c.where, e.what());
+    }
+  }
+
+  for (const ConnectionSpec& c : spec.connections) {
+    try {
+      graph->connect(c.from, c.to, c.options);
+    } catch (const ConfigError& e) {
+      fail_at(c.where, e.what());
+    }
+  }
+  try {
+    graph->finalize();
+  } catch (const ConfigError& e) {
+    throw ConfigError(top + ": " + e.what());
+  }
+  return graph;
+}
+
+}  // namespace ganglion

@@ -1,0 +1,24 @@
+#pragma once
+/// @file graph_builder.hpp
+/// Turns a flattened GraphSpec into a finalized Graph: loads the plugins it
+/// names, makes and configures each component (its parameters converted to
+/// the declared types and checked), connects the ports and finalizes.
+/// Errors point at the config line that caused them.
+
+#include <memory>
+
+#include "runtime/graph.hpp"
+#include "runtime/graph_spec.hpp"
+#include "runtime/plugin_registry.hpp"
+
+namespace ganglion {
+
+/// Converts a parameter as written to the declared type of `spec`, then
+/// checks it (type, range). Errors start with the parameter's location.
+ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::string& owner);
+
+/// Loads the spec's plugins into `registry` (searching the spec's
+/// plugin_path first), then builds and finalizes the graph.
+std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry);
+
+}  // namespace ganglion

@@ -1,0 +1,150 @@
+#include "runtime/plugin_registry.hpp"
+
+#include <dlfcn.h>
+
+#include <boost/dll/shared_library.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+
+#include "runtime/errors.hpp"
+#include "runtime/text.hpp"
+
+namespace ganglion {
+
+namespace fs = std::filesystem;
+
+struct PluginRegistry::Library {
+  boost::dll::shared_library library;
+};
+
+PluginRegistry::PluginRegistry() = default;
+PluginRegistry::~PluginRegistry() = default;
+
+std::vector<fs::path> PluginRegistry::default_search_path() const {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("GANGLION_PLUGIN_PATH")) {
+    std::stringstream s(env);
+    std::string dir;
+    while (std::getline(s, dir, ':')) {
+      if (!dir.empty()) dirs.emplace_back(dir);
+    }
+  }
+  // The standard plugins live next to this runtime library, in the build
+  // tree (build/lib) as in an install (<prefix>/<libdir>).
+  boost::dll::fs::error_code ec;
+  const auto self = boost::dll::this_line_location(ec);
+  if (!ec) dirs.push_back(fs::path(self.parent_path().string()) / "ganglion" / "plugins");
+  return dirs;
+}
+
+fs::path PluginRegistry::find(const std::string& name, const std::vector<fs::path>& extra) const {
+  const fs::path given(name);
+  if (given.has_parent_path() || given.extension() == ".so") {
+    if (fs::is_regular_file(given)) return fs::absolute(given);
+    if (given.is_absolute() || given.has_parent_path()) {
+      throw ConfigError("plugin '" + name + "': file not found");
+    }
+  }
+  std::vector<fs::path> dirs = extra;
+  for (auto& d : default_search_path()) dirs.push_back(d);
+  const std::string candidates[] = {"lib" + name + ".so", name + ".so", name};
+  for (const fs::path& dir : dirs) {
+    for (const std::string& file : candidates) {
+      std::error_code ec;
+      const fs::path p = dir / file;
+      if (fs::is_regular_file(p, ec)) return fs::weakly_canonical(p, ec);
+    }
+  }
+  std::string searched;
+  for (const fs::path& dir : dirs) searched += "\n  " + dir.lexically_normal().string();
+  throw ConfigError("plugin '" + name + "': not found (looked for lib" + name + ".so, " + name +
+                    ".so, " + name + ") in:" + searched +
+                    "\nset GANGLION_PLUGIN_PATH or the config's plugin_path to its directory");
+}
+
+const LoadedPlugin& PluginRegistry::load(const fs::path& path) {
+  std::error_code fec;
+  const fs::path canonical = fs::weakly_canonical(path, fec);
+  for (const LoadedPlugin& p : plugins_) {
+    if (p.path == canonical) return p;
+  }
+  const std::string where = "plugin '" + canonical.string() + "'";
+  if (!fs::is_regular_file(canonical)) throw ConfigError(where + ": file not found");
+
+  auto lib = std::make_shared<Library>();
+  boost::dll::fs::error_code ec;
+  dlerror();  // clear any stale message
+  lib->library.load(canonical.string(), boost::dll::load_mode::rtld_now, ec);
+  if (ec || !lib->library.is_loaded()) {
+    // Report the dynamic loader's own text, not the errno Boost attaches.
+    const char* text = dlerror();
+    throw ConfigError(where + ": cannot be loaded: " +
+                      (text != nullptr ? std::string(text) : ec.message()));
+  }
+  if (!lib->library.has(kPluginEntryPoint)) {
+    throw ConfigError(where + ": not a ganglion plugin: it exports no '" +
+                      std::string(kPluginEntryPoint) +
+                      "' entry point (build it with ganglion_add_plugin() and GANGLION_PLUGIN())");
+  }
+  PluginDescriptor descriptor;
+  try {
+    descriptor = lib->library.get_alias<PluginEntryPoint>(kPluginEntryPoint)();
+  } catch (const std::exception& e) {
+    throw ConfigError(where + ": its entry point threw: " + e.what());
+  }
+  if (descriptor.abi_version != kRuntimeAbiVersion) {
+    throw ConfigError(where + " ('" + descriptor.name + "' " + descriptor.version +
+                      "): built against runtime ABI version " +
+                      std::to_string(descriptor.abi_version) + ", this runtime has ABI version " +
+                      std::to_string(kRuntimeAbiVersion) + "; rebuild the plugin against it");
+  }
+  const std::string provider = "'" + descriptor.name + "' (" + canonical.string() + ")";
+  for (const ComponentType& t : descriptor.types) {
+    const auto it = types_.find(t.name);
+    if (it != types_.end()) {
+      throw ConfigError("component type '" + t.name + "' is provided by both " +
+                        it->second.provider + " and " + provider);
+    }
+  }
+  LoadedPlugin record{descriptor.name, descriptor.version, canonical, {}};
+  std::shared_ptr<const void> keep(lib, &lib->library);
+  for (ComponentType& t : descriptor.types) {
+    record.types.push_back(t.name);
+    t.library = keep;
+    const std::string type_name = t.name;
+    types_.emplace(type_name, Entry{std::move(t), provider});
+  }
+  libraries_.push_back(std::move(lib));
+  plugins_.push_back(std::move(record));
+  return plugins_.back();
+}
+
+void PluginRegistry::add(ComponentType type, const std::string& provider) {
+  const auto it = types_.find(type.name);
+  if (it != types_.end()) {
+    throw ConfigError("component type '" + type.name + "' is provided by both " +
+                      it->second.provider + " and " + provider);
+  }
+  const std::string name = type.name;
+  types_.emplace(name, Entry{std::move(type), provider});
+}
+
+bool PluginRegistry::has(const std::string& name) const { return types_.count(name) != 0; }
+
+std::vector<std::string> PluginRegistry::type_names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, entry] : types_) names.push_back(name);
+  return names;
+}
+
+const ComponentType& PluginRegistry::type(const std::string& name) const {
+  const auto it = types_.find(name);
+  if (it != types_.end()) return it->second.type;
+  throw ConfigError("unknown component type '" + name + "'" + did_you_mean(name, type_names()) +
+                    "; " + std::to_string(types_.size()) +
+                    " types are registered (see 'ganglion list')");
+}
+
+}  // namespace ganglion

@@ -1,0 +1,80 @@
+#pragma once
+/// @file plugin_registry.hpp
+/// Finds, loads and keeps plugins, and the component types they provide.
+///
+/// A plugin named in a config ("ganglion_controllers", or a path) is looked
+/// for in this order: the directories the config lists (relative to the
+/// config file), the directories of GANGLION_PLUGIN_PATH (colon-separated),
+/// and the standard plugin directory next to the runtime library
+/// (<libdir>/ganglion/plugins, in the build tree and in an install). A name
+/// NAME matches the files libNAME.so, NAME.so and NAME.
+///
+/// Each failure has its own message: file not found (with the directories
+/// searched), not a ganglion plugin (with the loader's own text), ABI
+/// version mismatch (expected and found), a type name that two plugins
+/// both provide, and an unknown type (with the nearest registered names).
+/// Loaded libraries stay loaded while any component made from them lives.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/plugin.hpp"
+
+namespace ganglion {
+
+/// A loaded plugin.
+struct LoadedPlugin {
+  std::string name;
+  std::string version;
+  std::filesystem::path path;
+  std::vector<std::string> types;  ///< names of the types it provides
+};
+
+/// Registry of component types, from plugins or registered directly.
+class PluginRegistry {
+ public:
+  PluginRegistry();
+  ~PluginRegistry();
+  PluginRegistry(const PluginRegistry&) = delete;
+  PluginRegistry& operator=(const PluginRegistry&) = delete;
+
+  /// Directories searched after the config's own, in order.
+  std::vector<std::filesystem::path> default_search_path() const;
+
+  /// Finds the file of plugin `name` (a name or a path). `extra` directories
+  /// are searched first. Throws ConfigError listing every directory searched.
+  std::filesystem::path find(const std::string& name,
+                             const std::vector<std::filesystem::path>& extra = {}) const;
+
+  /// Loads the plugin at `path` and registers its types. Loading the same
+  /// file twice is a no-op. Returns the plugin's record.
+  const LoadedPlugin& load(const std::filesystem::path& path);
+
+  /// Registers a type directly (tests, statically linked apps).
+  void add(ComponentType type, const std::string& provider = "built-in");
+
+  /// The type called `name`; throws ConfigError with suggestions if unknown.
+  const ComponentType& type(const std::string& name) const;
+  /// True if `name` is registered.
+  bool has(const std::string& name) const;
+  /// Every registered type name, sorted.
+  std::vector<std::string> type_names() const;
+  /// Plugins loaded so far, in load order.
+  const std::vector<LoadedPlugin>& plugins() const { return plugins_; }
+
+ private:
+  struct Entry {
+    ComponentType type;
+    std::string provider;
+  };
+  struct Library;  // a loaded shared library (Boost.DLL), kept alive by the types made from it
+
+  std::map<std::string, Entry> types_;
+  std::vector<LoadedPlugin> plugins_;
+  std::vector<std::shared_ptr<Library>> libraries_;
+};
+
+}  // namespace ganglion
