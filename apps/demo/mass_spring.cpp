@@ -1,45 +1,46 @@
 #include "demo/mass_spring.hpp"
 
 #include <cmath>
+#include <sstream>
 
-#include "controllers/pd.hpp"
-#include "planners/step.hpp"
 #include "robotics/types/joint_state.hpp"
-#include "runtime/component_type.hpp"
 #include "runtime/deterministic_executor.hpp"
-#include "sim/point_mass.hpp"
+#include "runtime/graph_builder.hpp"
+#include "runtime/graph_loader.hpp"
 
 namespace ganglion::demo {
+
+namespace {
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+}  // namespace
+
+std::string default_config() { return GANGLION_CONFIG_DIR "/mass_spring.yaml"; }
 
 SecondOrderSystem system_of(const MassSpringCase& c) {
   return SecondOrderSystem{c.mass, c.stiffness, damping_for_ratio(c.zeta, c.stiffness, c.mass)};
 }
 
-std::unique_ptr<Graph> build_mass_spring_graph(const MassSpringCase& c) {
-  using namespace ganglion::components;
-  auto graph = std::make_unique<Graph>();
-  graph->add_group({.name = "control", .rate_hz = c.rate_hz});
+std::unique_ptr<Graph> build_mass_spring_graph(const MassSpringCase& c, const std::string& config) {
   const SecondOrderSystem sys = system_of(c);
-  instantiate(*graph, component_type<PointMass>(), "plant", "control",
-              Params().set("mass", c.mass).set("initial_position", std::vector<double>{0.0}));
-  instantiate(*graph, component_type<Pd>(), "pd", "control",
-              Params()
-                  .set("kp", std::vector<double>{sys.k})
-                  .set("kd", std::vector<double>{sys.d}));
-  instantiate(*graph, component_type<Step>(), "reference", "control",
-              Params()
-                  .set("initial", std::vector<double>{0.0})
-                  .set("final", std::vector<double>{c.step})
-                  .set("step_time", 0.0));
-  graph->connect("plant.state", "pd.state");
-  graph->connect("reference.reference", "pd.reference");
-  graph->connect("pd.effort", "plant.effort");
-  return graph;
+  const GraphSpec spec = load_graph_spec(
+      config, {"plant.mass=" + number(c.mass), "plant.initial_position=[0]",
+               "pd.kp=[" + number(sys.k) + "]", "pd.kd=[" + number(sys.d) + "]",
+               "reference.initial=[0]", "reference.final=[" + number(c.step) + "]",
+               "reference.step_time=0"});
+  // The components keep their plugin libraries loaded; the registry may go.
+  PluginRegistry registry;
+  return build_unfinalized_graph(spec, registry);
 }
 
-MassSpringRun run_mass_spring(const MassSpringCase& c) {
-  auto graph = build_mass_spring_graph(c);
-  const auto ticks = static_cast<std::size_t>(std::ceil(c.duration * c.rate_hz)) + 1;
+MassSpringRun run_mass_spring(const MassSpringCase& c, const std::string& config) {
+  auto graph = build_mass_spring_graph(c, config);
+  const double rate = graph->groups().front().spec.rate_hz;
+  const auto ticks = static_cast<std::size_t>(std::ceil(c.duration * rate)) + 1;
   auto tap = graph->tap<JointState>("plant.state", ticks);
   graph->finalize();
 

@@ -8,9 +8,12 @@
 ///
 /// A PD law with stiffness k and damping d = 2 zeta sqrt(k m) on a point mass
 /// m is the second-order error dynamics m e'' + d e' + k e = 0, so the step
-/// response can be checked against the closed form.
+/// response can be checked against the closed form. The graph is
+/// configs/mass_spring.yaml, loaded through the plugin loader, with the
+/// case's gains applied as parameter overrides.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "robotics/control/second_order.hpp"
@@ -25,15 +28,18 @@ struct MassSpringCase {
   double zeta = 1.0;         ///< damping ratio; kd = 2 zeta sqrt(k m)
   double step = 0.1;         ///< step of the reference, m
   double duration = 5.0;     ///< simulated time, s
-  double rate_hz = 1000.0;   ///< control rate, Hz
 };
+
+/// The demo's config file (configs/mass_spring.yaml of the source tree).
+std::string default_config();
 
 /// The closed-loop system a case describes.
 SecondOrderSystem system_of(const MassSpringCase& c);
 
-/// Builds and finalizes the demo graph (components configured, one group
-/// "control" at rate_hz).
-std::unique_ptr<Graph> build_mass_spring_graph(const MassSpringCase& c);
+/// Loads `config` with the case's parameters as overrides, loads its
+/// plugins and builds the graph; taps and finalize are left to the caller.
+std::unique_ptr<Graph> build_mass_spring_graph(const MassSpringCase& c,
+                                               const std::string& config = default_config());
 
 /// A recorded run.
 struct MassSpringRun {
@@ -44,6 +50,6 @@ struct MassSpringRun {
 
 /// Runs a case in the deterministic executor, recording the plant state
 /// through a telemetry tap.
-MassSpringRun run_mass_spring(const MassSpringCase& c);
+MassSpringRun run_mass_spring(const MassSpringCase& c, const std::string& config = default_config());
 
 }  // namespace ganglion::demo

@@ -50,8 +50,9 @@ class Channel : public ChannelBase {
  public:
   /// Writer side: offers a new sample.
   virtual void push(const Sample<T>& sample) noexcept = 0;
-  /// Reader side: if the channel holds a sample newer than `into` (by
-  /// sequence number), copies it into `into` and returns true.
+  /// Reader side, once per tick: if the channel holds a sample newer than
+  /// `into` (by sequence number; for a queue, the oldest undelivered one),
+  /// copies it into `into` and returns true.
   virtual bool pull_latest(Sample<T>& into) noexcept = 0;
   /// Reader side: takes the next undelivered sample into `into`.
   virtual bool pop(Sample<T>& into) noexcept = 0;
@@ -118,8 +119,9 @@ class LatestChannel final : public Channel<T> {
 };
 
 /// Bounded queue connection: every sample is delivered, in order, until the
-/// ring is full; then new samples are dropped and counted. The reader takes
-/// samples with pop(); pull_latest() never delivers (the queue is the input).
+/// ring is full; then new samples are dropped and counted. Each tick's pull
+/// delivers the oldest undelivered sample; the reader takes further ones
+/// within the tick with Input::pop().
 template <class T>
 class QueueChannel final : public Channel<T> {
  public:
@@ -127,7 +129,7 @@ class QueueChannel final : public Channel<T> {
   ChannelKind kind() const noexcept override { return ChannelKind::queue; }
   std::uint64_t dropped() const noexcept override { return ring_.dropped(); }
   void push(const Sample<T>& sample) noexcept override { ring_.try_push(sample); }
-  bool pull_latest(Sample<T>&) noexcept override { return false; }
+  bool pull_latest(Sample<T>& into) noexcept override { return ring_.try_pop(into); }
   bool pop(Sample<T>& into) noexcept override { return ring_.try_pop(into); }
   /// The ring, for telemetry readers that inspect fill level.
   const SpscRing<Sample<T>>& ring() const noexcept { return ring_; }

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ganglion {
 
@@ -22,10 +23,17 @@ class LifecycleError : public ConfigError {
 };
 
 /// A graph that cannot be built or scheduled: unknown port, type mismatch,
-/// unconnected input, zero-delay cycle.
+/// unconnected input, zero-delay cycle. `components` names the components
+/// involved (for a cycle, in cycle order), so that a config loader can point
+/// at the lines that declared them.
 class GraphError : public ConfigError {
  public:
-  using ConfigError::ConfigError;
+  explicit GraphError(const std::string& message, std::vector<std::string> components = {})
+      : ConfigError(message), components_(std::move(components)) {}
+  const std::vector<std::string>& components() const { return components_; }
+
+ private:
+  std::vector<std::string> components_;
 };
 
 }  // namespace ganglion

@@ -221,7 +221,8 @@ void Graph::finalize() {
     for (const InputBase* in : n.component->inputs()) {
       if (in->options().required && !in->connected()) {
         throw GraphError(n.component->label() + ": required input '" + in->name() + "' (" +
-                         in->type_name() + ") is not connected");
+                             in->type_name() + ") is not connected",
+                         {n.component->name()});
       }
     }
   }
@@ -290,11 +291,16 @@ void Graph::schedule_group(std::size_t group) {
     // Start the message at the earliest-added component, so it is canonical.
     std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
     std::string names;
-    for (std::size_t i : cycle) names += nodes_[i].component->name() + " -> ";
+    std::vector<std::string> members_in_order;
+    for (std::size_t i : cycle) {
+      names += nodes_[i].component->name() + " -> ";
+      members_in_order.push_back(nodes_[i].component->name());
+    }
     names += nodes_[cycle.front()].component->name();
     throw GraphError("group '" + g.spec.name + "': zero-delay cycle " + names +
-                     " (break it with a 'delay' connection, or declare an input without "
-                     "feedthrough)");
+                         " (break it with a 'delay' connection, or declare an input without "
+                         "feedthrough)",
+                     members_in_order);
   }
 }
 

@@ -80,7 +80,7 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
   return value;
 }
 
-std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry) {
+std::unique_ptr<Graph> build_unfinalized_graph(const GraphSpec& spec, PluginRegistry& registry) {
   const std::string top = spec.file.string();
   for (const std::string& plugin : spec.plugins) {
     try {
@@ -132,10 +132,35 @@ std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& regist
       fail_at(c.where, e.what());
     }
   }
+  return graph;
+}
+
+SourceLocation locate(const GraphSpec& spec, const GraphError& e) {
+  const auto& names = e.components();
+  if (names.size() >= 2) {
+    // A cycle: the connection from its first component to its second.
+    for (const ConnectionSpec& c : spec.connections) {
+      if (c.from.rfind(names[0] + ".", 0) == 0 && c.from.size() > names[0].size() &&
+          c.from.find('.', names[0].size() + 1) == std::string::npos &&
+          c.to.rfind(names[1] + ".", 0) == 0) {
+        return c.where;
+      }
+    }
+  }
+  if (!names.empty()) {
+    for (const ComponentSpec& c : spec.components) {
+      if (c.name == names[0]) return c.where;
+    }
+  }
+  return SourceLocation{spec.file.string(), 0, 0};
+}
+
+std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry) {
+  auto graph = build_unfinalized_graph(spec, registry);
   try {
     graph->finalize();
-  } catch (const ConfigError& e) {
-    throw ConfigError(top + ": " + e.what());
+  } catch (const GraphError& e) {
+    fail_at(locate(spec, e), e.what());
   }
   return graph;
 }

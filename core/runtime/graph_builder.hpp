@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "runtime/errors.hpp"
 #include "runtime/graph.hpp"
 #include "runtime/graph_spec.hpp"
 #include "runtime/plugin_registry.hpp"
@@ -20,5 +21,13 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
 /// Loads the spec's plugins into `registry` (searching the spec's
 /// plugin_path first), then builds and finalizes the graph.
 std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry);
+
+/// Where in the config the components a GraphError names were declared
+/// (for a cycle: the connection from its first to its second component).
+SourceLocation locate(const GraphSpec& spec, const GraphError& error);
+
+/// As build_graph, but leaves finalize() to the caller, who may add taps
+/// first. Finalize errors then carry no file name.
+std::unique_ptr<Graph> build_unfinalized_graph(const GraphSpec& spec, PluginRegistry& registry);
 
 }  // namespace ganglion

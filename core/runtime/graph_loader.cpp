@@ -387,17 +387,21 @@ class Loader {
     const SourceLocation where = location(f, node);
     std::string from, to, policy = "latest";
     if (node.IsScalar()) {
-      // "a.out -> b.in" or "a.out -> b.in : queue(8)"
-      std::string text = node.Scalar();
-      const auto colon = text.find(" : ");
-      if (colon != std::string::npos) {
-        policy = trim(text.substr(colon + 3));
-        text = text.substr(0, colon);
+      // "a.out -> b.in" or "a.out -> b.in [queue(8)]"
+      std::string text = trim(node.Scalar());
+      const auto bracket = text.find('[');
+      if (bracket != std::string::npos) {
+        if (text.back() != ']') {
+          fail(where, "connection '" + node.Scalar() + "': the policy goes in brackets at the end, "
+                                                       "e.g. 'a.out -> b.in [queue(8)]'");
+        }
+        policy = trim(text.substr(bracket + 1, text.size() - bracket - 2));
+        text = text.substr(0, bracket);
       }
       const auto arrow = text.find("->");
       if (arrow == std::string::npos) {
         fail(where, "connection '" + node.Scalar() +
-                        "' must read 'component.port -> component.port' (optionally ' : policy')");
+                        "' must read 'component.port -> component.port' (optionally '[policy]')");
       }
       from = trim(text.substr(0, arrow));
       to = trim(text.substr(arrow + 2));

@@ -15,7 +15,7 @@
 ///       hand: {include: hand.yaml, set: {index.pd.kp: [40]}}   # ... or from a file
 ///     connections:
 ///       - plant.state -> arm.state
-///       - arm.effort -> plant.effort : delay(1)
+///       - arm.effort -> plant.effort [delay(1)]
 ///
 /// Composites nest to any depth; their components get scoped names
 /// ("hand.index.pd") and are reachable from outside only through the ports

@@ -134,15 +134,16 @@ class Input final : public InputBase {
   /// True if any sample was ever received.
   bool has_value() const noexcept { return sample_.seq != 0; }
 
-  /// Queue connections: takes the next queued sample (oldest first) into
-  /// value()/sample() and returns true; false when none is left. On other
-  /// connections returns true once per new sample.
+  /// Takes samples one at a time into value()/sample(): first the one this
+  /// tick delivered (if fresh), then, on a queue connection, each further
+  /// queued sample, oldest first. Returns false when none is left, so
+  /// `while (in.pop()) use(in.value());` sees every sample exactly once.
   bool pop() noexcept {
-    if (source_ == nullptr) return false;
-    if (source_->kind() == ChannelKind::queue) return source_->pop(sample_);
-    const bool was_fresh = fresh_ && !popped_;
-    popped_ = true;
-    return was_fresh;
+    if (fresh_ && !popped_) {
+      popped_ = true;
+      return true;
+    }
+    return source_ != nullptr && source_->kind() == ChannelKind::queue && source_->pop(sample_);
   }
 
   bool connected() const noexcept override { return source_ != nullptr; }

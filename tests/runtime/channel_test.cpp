@@ -63,12 +63,16 @@ TEST_CASE("queue channel delivers everything up to capacity, counts the rest") {
   Pair p(ChannelKind::queue, 4);
   for (int i = 1; i <= 6; ++i) p.write(i, i);
   CHECK(p.channel->dropped() == 2);
-  p.reader.in.pull();  // pull does not consume a queue
-  for (int i = 1; i <= 4; ++i) {
+  p.reader.in.pull();  // a tick delivers the oldest sample
+  CHECK(p.reader.in.value() == 1);
+  CHECK(p.reader.in.is_fresh());
+  for (int i = 1; i <= 4; ++i) {  // pop() gives it, then the rest
     REQUIRE(p.reader.in.pop());
     CHECK(p.reader.in.value() == i);
   }
   CHECK_FALSE(p.reader.in.pop());
+  p.reader.in.pull();
+  CHECK_FALSE(p.reader.in.is_fresh());
 }
 
 TEST_CASE("pop on a latest connection returns each new sample once") {

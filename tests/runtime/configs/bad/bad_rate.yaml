@@ -1,0 +1,3 @@
+ganglion: 1
+threads:
+  control: {rate_hz: -5}

@@ -1,0 +1,7 @@
+ganglion: 1
+plugins: [ganglion_test_plugin]
+threads:
+  control: {rate_hz: 1000}
+components:
+  src: {type: test.counter}
+  src: {type: test.gain}

@@ -1,0 +1,2 @@
+components:
+  a: {include: include_cycle_a.yaml}

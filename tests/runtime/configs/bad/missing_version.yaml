@@ -1,0 +1,3 @@
+plugins: [ganglion_test_plugin]
+threads:
+  control: {rate_hz: 1000}

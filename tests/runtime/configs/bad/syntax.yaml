@@ -1,0 +1,4 @@
+ganglion: 1
+threads:
+  control: {rate_hz: 1000
+components: {}
