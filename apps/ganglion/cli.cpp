@@ -121,7 +121,7 @@ int cmd_graph(const std::vector<std::string>& args, std::ostream& out) {
   return kOk;
 }
 
-int cmd_list(const std::vector<std::string>& args, std::ostream& out) {
+int cmd_list(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const std::string usage = "usage: ganglion list [--plugin-path DIR]...";
   po::options_description options("list options");
   options.add_options()("help,h", "show this help")(
@@ -133,6 +133,7 @@ int cmd_list(const std::vector<std::string>& args, std::ostream& out) {
   std::vector<fs::path> dirs;
   for (const auto& d : list_of(p.vars, "plugin-path")) dirs.emplace_back(d);
   if (dirs.empty()) dirs = registry.default_search_path();
+  int failures = 0;
   for (const fs::path& dir : dirs) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
@@ -141,14 +142,22 @@ int cmd_list(const std::vector<std::string>& args, std::ostream& out) {
       if (entry.path().extension() == ".so") files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) registry.load(f);
+    for (const auto& f : files) {
+      // Report a file that fails and list the rest; the exit code says so.
+      try {
+        registry.load(f);
+      } catch (const ConfigError& e) {
+        err << "ganglion list: " << e.what() << "\n";
+        ++failures;
+      }
+    }
   }
   for (const LoadedPlugin& pl : registry.plugins()) {
     out << "plugin " << pl.name << " " << pl.version << " (" << pl.path.string() << ")\n";
   }
   out << "\n";
   print_types(registry, out);
-  return kOk;
+  return failures == 0 ? kOk : kUserError;
 }
 
 void drain_logs(Graph& graph, std::ostream& err) {
@@ -263,7 +272,7 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     }
     if (command == "run") return cmd_run(args, out, err);
     if (command == "check") return cmd_check(args, out);
-    if (command == "list") return cmd_list(args, out);
+    if (command == "list") return cmd_list(args, out, err);
     if (command == "graph") return cmd_graph(args, out);
     err << "ganglion: unknown command '" << command << "'\n" << kUsage;
     return kUsageError;

@@ -1,0 +1,155 @@
+// The ganglion command line, run in-process: outputs, exit codes, and a
+// deterministic run that reproduces the in-process result bit for bit.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "runtime/deterministic_executor.hpp"
+#include "runtime/graph_builder.hpp"
+#include "runtime/graph_loader.hpp"
+
+using namespace ganglion;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+Result ganglion_cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "ganglion");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  Result r;
+  r.code = cli::main(static_cast<int>(argv.size()), argv.data(), out, err);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+const std::string kConfigs = GANGLION_TEST_CONFIG_DIR;
+const std::string kPlugins = GANGLION_TEST_PLUGIN_DIR;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("usage errors exit 2 with a message on stderr") {
+  CHECK(ganglion_cli({}).code == 2);
+  const Result unknown = ganglion_cli({"frobnicate"});
+  CHECK(unknown.code == 2);
+  CHECK(unknown.err.find("unknown command 'frobnicate'") != std::string::npos);
+  CHECK(ganglion_cli({"check"}).code == 2);
+  const Result bad_option = ganglion_cli({"check", "x.yaml", "--bogus"});
+  CHECK(bad_option.code == 2);
+  CHECK(bad_option.err.find("unrecognised option '--bogus'") != std::string::npos);
+  CHECK(ganglion_cli({"run", kConfigs + "/good/composite.yaml", "--deterministic"}).code == 2);
+}
+
+TEST_CASE("--help per command") {
+  CHECK(ganglion_cli({"--help"}).code == 0);
+  const Result run = ganglion_cli({"run", "--help"});
+  CHECK(run.code == 0);
+  CHECK(run.out.find("--record") != std::string::npos);
+  CHECK(ganglion_cli({"list", "--help"}).out.find("--plugin-path") != std::string::npos);
+}
+
+TEST_CASE("check: ok with the schedule, or exit 1 with file:line:column") {
+  const Result ok = ganglion_cli({"check", kConfigs + "/good/composite.yaml", "--plugin-path", kPlugins});
+  CHECK(ok.code == 0);
+  CHECK(ok.out.find("ok: 7 components in 2 threads, 6 connections, 3 composites, 1 plugins") !=
+        std::string::npos);
+  CHECK(ok.out.find("thread control (1000 Hz): src chain.g1 chain.g2") != std::string::npos);
+  const Result bad = ganglion_cli({"check", kConfigs + "/bad/unknown_port.yaml", "--plugin-path", kPlugins});
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("bad/unknown_port.yaml:9:5: connection 'src.outt -> sink.in'") !=
+        std::string::npos);
+}
+
+TEST_CASE("list prints ports and parameters of every type") {
+  const Result r = ganglion_cli({"list", "--plugin-path", kPlugins});
+  // The directory also holds files that must fail: each is reported, the
+  // rest are listed, and the exit code says something failed.
+  CHECK(r.code == 1);
+  CHECK(r.err.find("libganglion_abi_mismatch_plugin.so") != std::string::npos);
+  CHECK(r.err.find("libganglion_garbage.so': cannot be loaded") != std::string::npos);
+  CHECK(r.err.find("libganglion_not_a_plugin.so': not a ganglion plugin") != std::string::npos);
+  // Files load in name order: 'duplicate' first, so the test plugin is refused.
+  CHECK(r.err.find("component type 'test.gain' is provided by both 'duplicate'") !=
+        std::string::npos);
+  CHECK(r.out.find("test.gain — a second test.gain") != std::string::npos);
+  const Result std_plugins = ganglion_cli({"list"});
+  CHECK(std_plugins.code == 0);
+  CHECK(std_plugins.out.find("controllers.pd — joint PD") != std::string::npos);
+  CHECK(std_plugins.out.find("  in  state: JointState — measured joint state (n)") !=
+        std::string::npos);
+  CHECK(std_plugins.out.find("  in  effort: JointEffort (optional) (no feedthrough)") !=
+        std::string::npos);
+  CHECK(std_plugins.out.find("  param step_time: real = 0 in [0, 1e+09] s — time of the step") !=
+        std::string::npos);
+}
+
+TEST_CASE("graph prints DOT with composites as clusters and threads as colours") {
+  const Result r = ganglion_cli({"graph", kConfigs + "/good/composite.yaml", "--plugin-path", kPlugins});
+  CHECK(r.code == 0);
+  CHECK(r.out.rfind("digraph ganglion {", 0) == 0);
+  CHECK(r.out.find("subgraph cluster_nested {") != std::string::npos);
+  CHECK(r.out.find("subgraph cluster_nested_inner {") != std::string::npos);
+  CHECK(r.out.find("\"nested.inner.g1\" [label=\"nested.inner.g1\\ntest.gain\", "
+                   "fillcolor=\"#d9ead3\"]") != std::string::npos);
+  CHECK(r.out.find("\"src\" [label=\"src\\ntest.counter\", fillcolor=\"#cfe2f3\"]") !=
+        std::string::npos);
+  CHECK(r.out.find("\"chain.g2\" -> \"nested.inner.g1\" [label=\"out -> in [queue(16)]\"]") !=
+        std::string::npos);
+}
+
+TEST_CASE("a deterministic CLI run reproduces the in-process run bit for bit") {
+  const std::string config = GANGLION_CONFIG_DIR "/mass_spring.yaml";
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string via_cli = (dir / "ganglion_cli_run.csv").string();
+  const std::string in_process = (dir / "ganglion_in_process.csv").string();
+
+  const Result r = ganglion_cli({"run", config, "--deterministic", "--duration", "2", "--set",
+                        "pd.kd=[4]", "--record", "plant.state=" + via_cli});
+  CHECK(r.code == 0);
+  CHECK(r.out.find("ran 2000 ticks") != std::string::npos);
+
+  {
+    GraphSpec spec = load_graph_spec(config, {"pd.kd=[4]"});
+    PluginRegistry registry;
+    auto graph = build_unfinalized_graph(spec, registry);
+    auto tap = graph->record("plant.state", 4096);
+    graph->finalize();
+    DeterministicExecutor exec(*graph);
+    exec.start();
+    exec.run_for(2'000'000'000);
+    exec.stop();
+    std::FILE* f = std::fopen(in_process.c_str(), "w");
+    REQUIRE(f != nullptr);
+    CHECK(tap->drain(f) == 2000);
+    std::fclose(f);
+  }
+  const std::string a = read(via_cli), b = read(in_process);
+  CHECK(a.size() > 100000);
+  CHECK(a == b);
+}
+
+TEST_CASE("a run that faults exits 1 and says the graph is in its safe state") {
+  const Result r = ganglion_cli({"run", GANGLION_CONFIG_DIR "/mass_spring.yaml", "--deterministic",
+                        "--duration", "1", "--set", "pd.kp=[1e9]", "--set", "pd.kd=[1e9]"});
+  // Gains of 1e9 on a 1 kg mass at 1 kHz diverge to inf: the plant refuses the effort.
+  CHECK(r.code == 1);
+  CHECK(r.err.find("run stopped: ") != std::string::npos);
+  CHECK(r.err.find("not finite") != std::string::npos);
+}
