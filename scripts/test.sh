@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start (b): install what is missing, build, run every test:
 #   1. Release build, all doctest suites through ctest;
-#   2. the installed package: a consumer project built with find_package(ganglion);
+#   2. the installed package: a consumer project built with find_package(ganglion), and
+#      the out-of-tree plugin template built against it and run;
 #   3. ThreadSanitizer build of the buffer and executor suites (ctest label 'rt');
 #   4. AddressSanitizer + UndefinedBehaviorSanitizer build of every suite.
 # Environment: SANITIZERS=0 skips 3 and 4; JOBS (default 2).
@@ -25,6 +26,13 @@ cmake --install build --prefix "$root/build/install-test" >/dev/null
 cmake -S tests/package -B build/consumer -DCMAKE_PREFIX_PATH="$root/build/install-test" >/dev/null
 cmake --build build/consumer -j"$JOBS"
 ./build/consumer/ganglion_consumer
+
+step "out-of-tree plugin template against the installed package"
+rm -rf plugins/template/build
+cmake -S plugins/template -B plugins/template/build -DCMAKE_PREFIX_PATH="$root/build/install-test" >/dev/null
+cmake --build plugins/template/build -j"$JOBS"
+build/install-test/bin/ganglion list --plugin-path plugins/template/build | grep -q "my.spring_damper"
+build/install-test/bin/ganglion run plugins/template/config.yaml --deterministic --duration 2
 
 if [ "${SANITIZERS:-1}" != "0" ]; then
   step "ThreadSanitizer build (buffers, executors)"

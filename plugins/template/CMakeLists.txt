@@ -1,0 +1,11 @@
+# An out-of-tree ganglion plugin: copy this folder, rename, and build it
+# against an installed ganglion:
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=/path/to/ganglion/prefix
+#   cmake --build build
+cmake_minimum_required(VERSION 3.25)
+project(my_controllers VERSION 0.1.0 LANGUAGES CXX)
+
+find_package(ganglion REQUIRED)
+
+# Builds build/libmy_controllers.so exporting the ganglion_plugin entry point.
+ganglion_add_plugin(my_controllers SOURCES my_controller.cpp)
