@@ -1,6 +1,12 @@
 #include "cli.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <boost/program_options.hpp>
+#include <thread>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +20,7 @@
 #include "runtime/errors.hpp"
 #include "runtime/graph_builder.hpp"
 #include "runtime/graph_loader.hpp"
+#include "runtime/realtime_executor.hpp"
 
 namespace ganglion::cli {
 
@@ -30,7 +37,7 @@ const char* kUsage =
     "usage: ganglion <command> [options]\n"
     "\n"
     "commands:\n"
-    "  run FILE     run a graph (--deterministic: simulated clock, as fast as possible)\n"
+    "  run FILE     run a graph in real time (--deterministic: simulated clock, as fast as possible)\n"
     "  check FILE   validate a graph without running it\n"
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
@@ -171,87 +178,169 @@ void drain_logs(Graph& graph, std::ostream& err) {
   }
 }
 
-int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const std::string usage =
-      "usage: ganglion run FILE --deterministic --duration S [--set component.param=value]...\n"
-      "                        [--record component.port=FILE.csv]...";
-  auto options = graph_options("run options");
-  options.add_options()("deterministic", "run every thread in this one on a simulated clock")(
-      "duration", po::value<double>(), "seconds to run (simulated time with --deterministic)")(
-      "record", po::value<std::vector<std::string>>()->composing(),
-      "record an output to CSV: component.port=FILE.csv (repeatable)");
-  po::positional_options_description pos;
-  pos.add("file", 1);
-  const Parsed p = parse(args, options, pos, usage, out);
-  if (p.help) return kOk;
-  if (!p.vars.count("deterministic")) {
-    throw UsageError("only --deterministic runs are available in this build\n" + usage);
-  }
-  if (!p.vars.count("duration")) throw UsageError("--deterministic needs --duration S\n" + usage);
-  const double duration = p.vars["duration"].as<double>();
-  if (!(duration > 0.0) || !std::isfinite(duration)) {
-    throw UsageError("--duration must be a positive number of seconds");
-  }
-  const GraphSpec spec = load_spec(p.vars, usage);
-  PluginRegistry registry;
-  // Graph before taps, so the taps (and their files) go first.
-  const auto graph = build_graph(spec, registry);
+// Signal handling for real-time runs: the first SIGINT/SIGTERM asks the
+// executor to stop cleanly; a second one exits at once.
+std::atomic<RealtimeExecutor*> g_running{nullptr};
+std::atomic<int> g_signals{0};
 
-  struct Recording {
-    std::string port;
-    std::unique_ptr<RecordingTap> tap;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file{nullptr, &std::fclose};
-  };
-  std::vector<Recording> recordings;
+extern "C" void on_signal(int) {
+  if (g_signals.fetch_add(1) >= 1) _exit(130);
+  if (RealtimeExecutor* e = g_running.load()) e->request_stop();
+}
+
+struct Recording {
+  std::string port;
+  std::unique_ptr<RecordingTap> tap;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file{nullptr, &std::fclose};
+};
+
+std::vector<Recording> open_recordings(Graph& graph, const GraphSpec& spec,
+                                       const std::vector<std::string>& requests) {
   double fastest_hz = 0;
   for (const auto& g : spec.threads) fastest_hz = std::max(fastest_hz, g.rate_hz);
+  // Drained every 0.25 s at most: room for half a second of the fastest thread.
   const auto capacity = static_cast<std::size_t>(std::min(1e6, std::ceil(fastest_hz * 0.5)) + 16);
-  for (const std::string& r : list_of(p.vars, "record")) {
+  std::vector<Recording> recordings;
+  for (const std::string& r : requests) {
     const auto eq = r.find('=');
-    if (eq == std::string::npos) throw UsageError("--record needs component.port=FILE.csv, got '" + r + "'");
+    if (eq == std::string::npos) {
+      throw UsageError("--record needs component.port=FILE.csv, got '" + r + "'");
+    }
     Recording rec;
     rec.port = r.substr(0, eq);
-    rec.tap = graph->record(rec.port, capacity);
+    rec.tap = graph.record(rec.port, capacity);
     const std::string path = r.substr(eq + 1);
     rec.file.reset(std::fopen(path.c_str(), "w"));
     if (!rec.file) throw ConfigError("--record " + r + ": cannot open '" + path + "' for writing");
     recordings.push_back(std::move(rec));
   }
+  return recordings;
+}
 
-  DeterministicExecutor exec(*graph);
-  const auto wall0 = std::chrono::steady_clock::now();
-  exec.start();
-  // Slices of at most 0.25 s of simulated time, draining taps and logs between them.
-  const auto total = static_cast<std::int64_t>(std::llround(duration * 1e9));
-  RunStatus status;
-  while (exec.now_ns() < total && !status.faulted) {
-    const RunStatus s = exec.run_for(std::min<std::int64_t>(250'000'000, total - exec.now_ns()));
-    status.ticks += s.ticks;
-    status.faulted = s.faulted;
-    status.fault = s.fault;
-    for (auto& rec : recordings) rec.tap->drain(rec.file.get());
-    drain_logs(*graph, err);
+void drain(Graph& graph, std::vector<Recording>& recordings, std::ostream& err) {
+  for (auto& rec : recordings) rec.tap->drain(rec.file.get());
+  drain_logs(graph, err);
+}
+
+OverrunPolicy parse_overrun(const std::string& s) {
+  if (s == "skip") return OverrunPolicy::skip;
+  if (s == "catch_up") return OverrunPolicy::catch_up;
+  if (s == "stop") return OverrunPolicy::stop;
+  throw UsageError("--overrun must be skip, catch_up or stop, got '" + s + "'");
+}
+
+int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const std::string usage =
+      "usage: ganglion run FILE [--deterministic] [--duration S] [--set component.param=value]...\n"
+      "                        [--record component.port=FILE.csv]... [--overrun skip|catch_up|stop]";
+  auto options = graph_options("run options");
+  options.add_options()(
+      "deterministic", "run every thread in this one on a simulated clock, as fast as possible")(
+      "duration", po::value<double>(),
+      "seconds to run (simulated with --deterministic; else wall clock, default: until Ctrl-C)")(
+      "record", po::value<std::vector<std::string>>()->composing(),
+      "record an output to CSV: component.port=FILE.csv (repeatable)")(
+      "overrun", po::value<std::string>()->default_value("skip"),
+      "real time: what a thread does after a tick overruns its period: skip, catch_up or stop")(
+      "stop-after", po::value<int>()->default_value(10),
+      "real time, --overrun stop: consecutive overruns that end the run")(
+      "no-mlock", "real time: do not lock memory");
+  po::positional_options_description pos;
+  pos.add("file", 1);
+  const Parsed p = parse(args, options, pos, usage, out);
+  if (p.help) return kOk;
+  const bool deterministic = p.vars.count("deterministic") != 0;
+  double duration = 0;
+  if (p.vars.count("duration")) {
+    duration = p.vars["duration"].as<double>();
+    if (!(duration > 0.0) || !std::isfinite(duration)) {
+      throw UsageError("--duration must be a positive number of seconds");
+    }
+  } else if (deterministic) {
+    throw UsageError("--deterministic needs --duration S\n" + usage);
   }
-  exec.stop();
-  drain_logs(*graph, err);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  RealtimeOptions rt;
+  rt.overrun = parse_overrun(p.vars["overrun"].as<std::string>());
+  rt.stop_after = p.vars["stop-after"].as<int>();
+  if (rt.stop_after < 1) throw UsageError("--stop-after must be >= 1");
+  rt.lock_memory = p.vars.count("no-mlock") == 0;
 
-  out << spec.file.string() << ": ran " << status.ticks << " ticks, " << exec.now_ns() * 1e-9
-      << " s simulated in " << wall << " s (" << (wall > 0 ? exec.now_ns() * 1e-9 / wall : 0)
-      << "x real time)\n";
-  for (std::size_t i = 0; i < graph->groups().size(); ++i) {
-    out << "  thread " << graph->groups()[i].spec.name << ": " << exec.tick_counts()[i]
-        << " ticks\n";
+  const GraphSpec spec = load_spec(p.vars, usage);
+  PluginRegistry registry;
+  const auto graph = build_unfinalized_graph(spec, registry);
+  auto recordings = open_recordings(*graph, spec, list_of(p.vars, "record"));
+  try {
+    graph->finalize();
+  } catch (const GraphError& e) {
+    throw ConfigError(locate(spec, e).str() + ": " + e.what());
+  }
+  const auto total = static_cast<std::int64_t>(std::llround(duration * 1e9));
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+
+  if (deterministic) {
+    DeterministicExecutor exec(*graph);
+    exec.start();
+    // Slices of at most 0.25 s of simulated time, draining taps and logs between them.
+    RunStatus status;
+    while (exec.now_ns() < total && !status.faulted) {
+      const RunStatus s = exec.run_for(std::min<std::int64_t>(250'000'000, total - exec.now_ns()));
+      status.ticks += s.ticks;
+      status.faulted = s.faulted;
+      status.fault = s.fault;
+      drain(*graph, recordings, err);
+    }
+    exec.stop();
+    drain(*graph, recordings, err);
+    const double w = wall();
+    out << spec.file.string() << ": ran " << status.ticks << " ticks, " << exec.now_ns() * 1e-9
+        << " s simulated in " << w << " s (" << (w > 0 ? exec.now_ns() * 1e-9 / w : 0)
+        << "x real time)\n";
+    for (std::size_t i = 0; i < graph->groups().size(); ++i) {
+      out << "  thread " << graph->groups()[i].spec.name << ": " << exec.tick_counts()[i]
+          << " ticks\n";
+    }
+    if (status.faulted) {
+      err << "ganglion: run stopped: " << status.fault
+          << " (all components deactivated: the safe state)\n";
+      return kUserError;
+    }
+  } else {
+    RealtimeExecutor exec(*graph, rt);
+    g_signals.store(0);
+    g_running.store(&exec);
+    struct sigaction sa {};
+    sa.sa_handler = &on_signal;
+    sigemptyset(&sa.sa_mask);
+    struct sigaction old_int {}, old_term {};
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    exec.start();
+    for (const auto& w : exec.warnings()) err << "ganglion: warning: " << w << "\n";
+    while (!exec.stop_requested() && (total == 0 || exec.elapsed_ns() < total)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(
+          total == 0 ? 100 : std::clamp<std::int64_t>((total - exec.elapsed_ns()) / 1'000'000, 1, 100)));
+      drain(*graph, recordings, err);
+    }
+    exec.stop();
+    g_running.store(nullptr);
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+    drain(*graph, recordings, err);
+    out << spec.file.string() << ": ran in real time for " << wall() << " s (overrun policy "
+        << to_string(rt.overrun) << ")\n"
+        << format_statistics(exec);
+    const std::string reason = exec.stop_reason();
+    if (!reason.empty()) {
+      err << "ganglion: run stopped: " << reason
+          << " (all components deactivated: the safe state)\n";
+      return kUserError;
+    }
   }
   for (auto& rec : recordings) {
     if (rec.tap->dropped() > 0) {
       err << "ganglion: record " << rec.port << ": " << rec.tap->dropped() << " samples dropped\n";
     }
-  }
-  if (status.faulted) {
-    err << "ganglion: run stopped: " << status.fault
-        << " (all components deactivated: the safe state)\n";
-    return kUserError;
   }
   return kOk;
 }

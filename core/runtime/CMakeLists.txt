@@ -9,6 +9,7 @@ add_library(ganglion_runtime SHARED
   graph_loader.cpp
   params.cpp
   plugin_registry.cpp
+  realtime_executor.cpp
   rate_group.cpp
   text.cpp
   version.cpp

@@ -1,26 +1,44 @@
 #include "runtime/rate_group.hpp"
 
+#include <time.h>
+
 #include <cstdio>
 #include <exception>
 
 namespace ganglion {
 
-GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick) noexcept {
+namespace {
+std::int64_t monotonic_ns() noexcept {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+}  // namespace
+
+GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick,
+                               const ComponentTiming* timing) noexcept {
   GroupTickResult result;
-  for (Component* c : group.order) {
+  const std::size_t n = group.order.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    Component* c = group.order[i];
     if (c->state() != State::active) continue;
+    const std::int64_t t0 = timing != nullptr ? monotonic_ns() : 0;
     for (InputBase* in : c->inputs()) in->pull();
     if (c->step(tick) == UpdateStatus::fault) ++result.faults;
     for (OutputBase* out : c->outputs()) out->flush();
+    if (timing != nullptr) timing->scratch[i] = monotonic_ns() - t0;
   }
-  for (Component* c : group.order) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Component* c = group.order[i];
     if (c->state() != State::active) continue;
+    const std::int64_t t0 = timing != nullptr ? monotonic_ns() : 0;
     for (InputBase* in : c->inputs()) {
       if (!in->options().feedthrough) in->pull();
     }
     c->step_advance(tick);
     if (c->state() == State::error) ++result.faults;
     for (OutputBase* out : c->outputs()) out->flush();
+    if (timing != nullptr) timing->histograms[i].add(timing->scratch[i] + monotonic_ns() - t0);
   }
   for (ChannelBase* ch : group.end_tick_channels) ch->end_tick();
   return result;

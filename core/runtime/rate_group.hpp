@@ -6,12 +6,22 @@
 #include <cstdint>
 
 #include "runtime/graph.hpp"
+#include "runtime/latency_histogram.hpp"
 
 namespace ganglion {
 
 /// What one tick of a group did.
 struct GroupTickResult {
   std::uint32_t faults = 0;  ///< components that entered `error` during this tick
+};
+
+/// Per-component execution timing of a group (the real-time executor's):
+/// `histograms[i]` receives the time component `order[i]` spent in its
+/// pulls, update(), advance() and flushes during one tick; `scratch` has
+/// one slot per component. Both preallocated.
+struct ComponentTiming {
+  LatencyHistogram* histograms = nullptr;
+  std::int64_t* scratch = nullptr;
 };
 
 /// Runs tick `tick` of `group` (real-time safe):
@@ -21,7 +31,9 @@ struct GroupTickResult {
 ///     without feedthrough, advance(), flush outputs;
 ///  3. end the tick of the group's delay channels.
 /// A component that faults is left in `error` and is not updated again.
-GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick) noexcept;
+/// With `timing`, each component's time is measured on CLOCK_MONOTONIC.
+GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick,
+                               const ComponentTiming* timing = nullptr) noexcept;
 
 /// Activates every component of the graph, group by group in declaration
 /// order and within a group in its update order. If one throws, those

@@ -26,3 +26,7 @@ foreach(t runtime_graph_loader_test runtime_plugin_registry_test)
     GANGLION_TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
     GANGLION_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
 endforeach()
+ganglion_add_test(NAME runtime_realtime_executor_test SOURCES realtime_executor_test.cpp
+  LIBS ganglion::runtime LABELS rt)
+ganglion_add_test(NAME runtime_latency_histogram_test SOURCES latency_histogram_test.cpp
+  LIBS ganglion::runtime)

@@ -1,0 +1,288 @@
+#include "runtime/realtime_executor.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+#include <time.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <latch>
+#include <sstream>
+
+#include "runtime/errors.hpp"
+#include "runtime/rate_group.hpp"
+
+namespace ganglion {
+
+namespace {
+
+std::int64_t monotonic_ns() noexcept {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+void sleep_until(std::int64_t t_ns) noexcept {
+  timespec ts;
+  ts.tv_sec = static_cast<time_t>(t_ns / 1'000'000'000);
+  ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+int default_set_fifo(pthread_t thread, int priority) {
+  sched_param p{};
+  p.sched_priority = priority;
+  return pthread_setschedparam(thread, SCHED_FIFO, &p);
+}
+
+int default_set_affinity(pthread_t thread, int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(thread, sizeof set, &set);
+}
+
+int default_lock_all_memory() { return mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? 0 : errno; }
+
+// Touches `bytes` of this thread's stack so that its pages are mapped (and,
+// with mlockall, locked) before the loop starts.
+__attribute__((noinline)) void prefault_stack(std::size_t bytes) {
+  constexpr std::size_t kChunk = 4096;
+  char page[kChunk];
+  std::memset(page, 0, kChunk);
+  asm volatile("" : : "r"(page) : "memory");  // keep the writes
+  if (bytes > kChunk) prefault_stack(bytes - kChunk);
+}
+
+void bump(std::atomic<std::uint64_t>& c, std::uint64_t by = 1) noexcept {
+  c.store(c.load(std::memory_order_relaxed) + by, std::memory_order_relaxed);  // single writer
+}
+
+}  // namespace
+
+const char* to_string(OverrunPolicy policy) {
+  switch (policy) {
+    case OverrunPolicy::skip: return "skip";
+    case OverrunPolicy::catch_up: return "catch_up";
+    case OverrunPolicy::stop: return "stop";
+  }
+  return "?";
+}
+
+// Per-group state prepared before the thread starts (nothing is allocated
+// inside the loop).
+struct RealtimeExecutor::GroupRunner {
+  std::vector<std::int64_t> scratch;
+  ComponentTiming timing;
+  int fifo_error = 0;      // errno from set_fifo, 0 if granted or not asked
+  int affinity_error = 0;  // errno from set_affinity
+  char reason[256] = {};   // why this group stopped the run
+};
+
+RealtimeExecutor::RealtimeExecutor(Graph& graph, RealtimeOptions options)
+    : graph_(graph), options_(options) {
+  if (!graph_.finalized()) throw GraphError("real-time executor: graph is not finalized");
+  if (options_.set_fifo == nullptr) options_.set_fifo = &default_set_fifo;
+  if (options_.set_affinity == nullptr) options_.set_affinity = &default_set_affinity;
+  if (options_.lock_all_memory == nullptr) options_.lock_all_memory = &default_lock_all_memory;
+  if (options_.max_catch_up < 1 || options_.stop_after < 1) {
+    throw ConfigError("real-time executor: max_catch_up and stop_after must be >= 1");
+  }
+  for (const ScheduledGroup& g : graph_.groups()) {
+    auto s = std::make_unique<GroupStatistics>();
+    s->name = g.spec.name;
+    s->rate_hz = g.spec.rate_hz;
+    for (const Component* c : g.order) s->component_names.push_back(c->name());
+    s->component_time = std::make_unique<LatencyHistogram[]>(g.order.size());
+    auto r = std::make_unique<GroupRunner>();
+    r->scratch.assign(g.order.size(), 0);
+    r->timing = ComponentTiming{s->component_time.get(), r->scratch.data()};
+    stats_.push_back(std::move(s));
+    runners_.push_back(std::move(r));
+  }
+}
+
+RealtimeExecutor::~RealtimeExecutor() { stop(); }
+
+void RealtimeExecutor::request_stop() noexcept { stop_.store(true, std::memory_order_release); }
+
+std::int64_t RealtimeExecutor::elapsed_ns() const noexcept {
+  const std::int64_t t0 = t0_.load(std::memory_order_acquire);
+  return t0 == 0 ? 0 : monotonic_ns() - t0;
+}
+
+std::string RealtimeExecutor::stop_reason() const {
+  const int g = stopped_by_.load(std::memory_order_acquire);
+  return g < 0 ? std::string() : std::string(runners_[static_cast<std::size_t>(g)]->reason);
+}
+
+// Start-up handshake between start() and the group threads: every thread
+// sets itself up (ready), waits for t0 (go), and says it has read it
+// (started), after which start() may return and the handshake die.
+struct RealtimeExecutor::Handshake {
+  std::latch ready;
+  std::latch go{1};
+  std::latch started;
+  explicit Handshake(std::ptrdiff_t threads) : ready(threads), started(threads) {}
+};
+
+void RealtimeExecutor::start() {
+  if (running_) throw LifecycleError("real-time executor: already running");
+  warnings_.clear();
+  stop_.store(false);
+  stopped_by_.store(-1);
+  t0_.store(0);
+  if (options_.lock_memory) {
+    if (const int e = options_.lock_all_memory(); e != 0) {
+      warnings_.push_back(std::string("memory not locked: mlockall failed (") + std::strerror(e) +
+                          "); pages may fault in during the run (raise RLIMIT_MEMLOCK or run as "
+                          "root)");
+    }
+  }
+  activate_all(graph_);
+
+  Handshake handshake(static_cast<std::ptrdiff_t>(runners_.size()));
+  for (std::size_t i = 0; i < runners_.size(); ++i) {
+    threads_.emplace_back([this, i, &handshake] { run_group(i, handshake); });
+  }
+  handshake.ready.wait();
+  for (std::size_t i = 0; i < runners_.size(); ++i) {
+    const RateGroupSpec& spec = graph_.groups()[i].spec;
+    if (runners_[i]->fifo_error != 0) {
+      warnings_.push_back("thread '" + spec.name + "': SCHED_FIFO priority " +
+                          std::to_string(spec.priority) + " not granted (" +
+                          std::strerror(runners_[i]->fifo_error) +
+                          "); running with normal scheduling, latency will suffer");
+    }
+    if (runners_[i]->affinity_error != 0) {
+      warnings_.push_back("thread '" + spec.name + "': not pinned to CPU " +
+                          std::to_string(spec.cpu) + " (" +
+                          std::strerror(runners_[i]->affinity_error) + ")");
+    }
+  }
+  // A common t0 shortly in the future, so every group starts in phase.
+  t0_.store(monotonic_ns() + 1'000'000, std::memory_order_release);
+  running_ = true;
+  handshake.go.count_down();
+  handshake.started.wait();
+}
+
+void RealtimeExecutor::run_group(std::size_t index, Handshake& hs) noexcept {
+  ScheduledGroup& g = graph_.groups()[index];
+  GroupStatistics& st = *stats_[index];
+  GroupRunner& r = *runners_[index];
+
+  if (g.spec.priority > 0) r.fifo_error = options_.set_fifo(pthread_self(), g.spec.priority);
+  if (g.spec.cpu >= 0) r.affinity_error = options_.set_affinity(pthread_self(), g.spec.cpu);
+  prefault_stack(options_.prefault_stack);
+  hs.ready.count_down();
+  hs.go.wait();
+  const std::int64_t t0 = t0_.load(std::memory_order_acquire);
+  hs.started.count_down();  // hs may be gone after this
+
+  const std::int64_t period = g.period_ns;
+  std::uint64_t k = 0;
+  std::uint64_t consecutive = 0;
+  while (!stop_.load(std::memory_order_acquire)) {
+    const std::int64_t release = t0 + static_cast<std::int64_t>(k) * period;
+    sleep_until(release);
+    const std::int64_t woke = monotonic_ns();
+    st.wakeup_latency.add(woke - release);
+    const Tick tick{static_cast<std::int64_t>(k) * period, period, k};
+    const GroupTickResult result = run_group_tick(g, tick, &r.timing);
+    const std::int64_t end = monotonic_ns();
+    st.tick_time.add(end - woke);
+    bump(st.ticks);
+    if (result.faults > 0) {
+      for (const Component* c : g.order) {
+        if (c->state() == State::error) {
+          std::snprintf(r.reason, sizeof r.reason, "component '%s' faulted: %s", c->name().c_str(),
+                        c->fault_reason());
+          break;
+        }
+      }
+      int none = -1;
+      stopped_by_.compare_exchange_strong(none, static_cast<int>(index));
+      request_stop();
+      break;
+    }
+    const std::int64_t next_release = release + period;
+    if (end <= next_release) {
+      consecutive = 0;
+      ++k;
+      continue;
+    }
+    // Overrun: the tick ended after the next release.
+    bump(st.overruns);
+    ++consecutive;
+    if (consecutive > st.max_consecutive_overruns.load(std::memory_order_relaxed)) {
+      st.max_consecutive_overruns.store(consecutive, std::memory_order_relaxed);
+    }
+    const auto due = static_cast<std::uint64_t>((end - t0) / period);  // latest release <= end
+    std::uint64_t next = due + 1;                                      // skip: keep the phase
+    if (options_.overrun == OverrunPolicy::catch_up) {
+      const std::uint64_t limit = static_cast<std::uint64_t>(options_.max_catch_up);
+      next = due + 1 > k + 1 + limit ? due + 1 - limit : k + 1;
+    }
+    bump(st.skipped_releases, next - (k + 1));
+    k = next;
+    if (options_.overrun == OverrunPolicy::stop &&
+        consecutive >= static_cast<std::uint64_t>(options_.stop_after)) {
+      std::snprintf(r.reason, sizeof r.reason,
+                    "thread '%s' overran %llu consecutive periods (policy stop after %d)",
+                    g.spec.name.c_str(), static_cast<unsigned long long>(consecutive),
+                    options_.stop_after);
+      int none = -1;
+      stopped_by_.compare_exchange_strong(none, static_cast<int>(index));
+      request_stop();
+      break;
+    }
+  }
+}
+
+void RealtimeExecutor::stop() {
+  request_stop();
+  for (std::thread& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
+  if (running_) {
+    deactivate_all(graph_);
+    running_ = false;
+  }
+}
+
+std::string format_statistics(const RealtimeExecutor& executor) {
+  std::ostringstream o;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-14s %9s %9s %9s %9s | %-33s | %s\n", "thread", "rate",
+                "ticks", "overruns", "skipped", "wake-up latency us: p50 p99 p99.9 max",
+                "tick us: p50 p99 max");
+  o << line;
+  auto us = [](std::uint64_t ns) { return static_cast<double>(ns) * 1e-3; };
+  for (const auto& s : executor.statistics()) {
+    const auto& w = s->wakeup_latency;
+    const auto& t = s->tick_time;
+    std::snprintf(line, sizeof line,
+                  "%-14s %6.0f Hz %9llu %9llu %9llu | %7.1f %7.1f %7.1f %8.1f | %6.1f %6.1f %7.1f\n",
+                  s->name.c_str(), s->rate_hz, static_cast<unsigned long long>(s->ticks.load()),
+                  static_cast<unsigned long long>(s->overruns.load()),
+                  static_cast<unsigned long long>(s->skipped_releases.load()), us(w.percentile(0.5)),
+                  us(w.percentile(0.99)), us(w.percentile(0.999)), us(w.max()),
+                  us(t.percentile(0.5)), us(t.percentile(0.99)), us(t.max()));
+    o << line;
+    for (std::size_t i = 0; i < s->component_names.size(); ++i) {
+      const auto& c = s->component_time[i];
+      std::snprintf(line, sizeof line, "  %-40s exec us: p50 %6.2f  p99 %6.2f  max %7.2f\n",
+                    s->component_names[i].c_str(), us(c.percentile(0.5)), us(c.percentile(0.99)),
+                    us(c.max()));
+      o << line;
+    }
+  }
+  return o.str();
+}
+
+}  // namespace ganglion
