@@ -17,3 +17,9 @@ endfunction()
 
 ganglion_add_benchmark(NAME ganglion-bench-buffers SOURCES buffers_bench.cpp
   LIBS ganglion::runtime)
+
+# Not Google Benchmark: a latency measurement against cyclictest (rt-tests).
+add_executable(ganglion-bench-latency latency_vs_cyclictest.cpp)
+target_link_libraries(ganglion-bench-latency PRIVATE
+  ganglion::runtime ganglion::sim_components ganglion::controllers_components)
+ganglion_strict_warnings(ganglion-bench-latency)

@@ -2,7 +2,9 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <fcntl.h>
 #include <sys/mman.h>
+#include <unistd.h>
 #include <time.h>
 
 #include <cerrno>
@@ -142,6 +144,16 @@ void RealtimeExecutor::start() {
                           "root)");
     }
   }
+  if (options_.cpu_dma_latency_us >= 0) {
+    dma_latency_fd_ = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+    const std::int32_t value = options_.cpu_dma_latency_us;
+    if (dma_latency_fd_ < 0 || write(dma_latency_fd_, &value, sizeof value) != sizeof value) {
+      warnings_.push_back(std::string("CPU sleep states not limited: /dev/cpu_dma_latency (") +
+                          std::strerror(errno) + "); wake-ups from idle may be slower");
+      if (dma_latency_fd_ >= 0) close(dma_latency_fd_);
+      dma_latency_fd_ = -1;
+    }
+  }
   activate_all(graph_);
 
   Handshake handshake(static_cast<std::ptrdiff_t>(runners_.size()));
@@ -252,6 +264,10 @@ void RealtimeExecutor::stop() {
   if (running_) {
     deactivate_all(graph_);
     running_ = false;
+  }
+  if (dma_latency_fd_ >= 0) {
+    close(dma_latency_fd_);  // releases the PM QoS request
+    dma_latency_fd_ = -1;
   }
 }
 

@@ -21,7 +21,11 @@
 /// - stop: the run stops after stop_after consecutive overruns.
 /// Every policy counts overruns and skipped releases.
 ///
-/// Privileges: where SCHED_FIFO, CPU affinity or mlockall is refused, the
+/// Power management: while running, /dev/cpu_dma_latency is held at
+/// cpu_dma_latency_us (0 by default: no deep C-states), as cyclictest does.
+///
+/// Privileges: where SCHED_FIFO, CPU affinity, mlockall or the PM QoS
+/// request is refused, the
 /// run goes on without it and warnings() says what was not granted (the CLI
 /// prints them once).
 ///
@@ -54,6 +58,10 @@ struct RealtimeOptions {
   int max_catch_up = 10;      ///< catch_up: missed releases run back to back, at most
   int stop_after = 10;        ///< stop: consecutive overruns that end the run
   bool lock_memory = true;    ///< mlockall(MCL_CURRENT | MCL_FUTURE)
+  /// Holds /dev/cpu_dma_latency at this value (us) while running, so that
+  /// idle CPUs stay out of deep sleep states whose exit latency would add to
+  /// every wake-up (what cyclictest does too). -1 leaves it alone.
+  int cpu_dma_latency_us = 0;
   std::size_t prefault_stack = 256 * 1024;  ///< bytes of stack each thread touches first
 
   /// Scheduling calls, replaceable so tests can simulate a refusal. Each
@@ -123,6 +131,7 @@ class RealtimeExecutor {
   std::atomic<bool> stop_{false};
   std::atomic<std::int64_t> t0_{0};
   std::atomic<int> stopped_by_{-1};  // group index whose policy or fault stopped the run
+  int dma_latency_fd_ = -1;          // open while running, releases the request on close
   bool running_ = false;
 };
 

@@ -255,6 +255,7 @@ TEST_CASE("refused SCHED_FIFO, affinity and mlockall: the run goes on with one w
   o.set_fifo = &refuse;
   o.set_affinity = &refuse;
   o.lock_all_memory = &refuse_lock;
+  o.cpu_dma_latency_us = -1;  // not injectable; leave it out of this count
   RealtimeExecutor exec(g, o);
   exec.start();
   std::this_thread::sleep_for(30ms);
