@@ -8,11 +8,11 @@
 // Run: build/apps/bench/ganglion-bench-buffers  (see README for figures)
 #include <benchmark/benchmark.h>
 
+#include <readerwriterqueue/readerwriterqueue.h>
 #include <atomic>
 #include <boost/lockfree/spsc_queue.hpp>
 #include <cstdint>
 #include <mutex>
-#include <readerwriterqueue/readerwriterqueue.h>
 #include <thread>
 
 #include "bench/ratio_reporter.hpp"
@@ -100,25 +100,53 @@ void spsc_throughput(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kItems));
   state.counters["ns/item"] = benchmark::Counter(
-      static_cast<double>(kItems), benchmark::Counter::kIsIterationInvariantRate |
-                                       benchmark::Counter::kInvert);
+      static_cast<double>(kItems),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void spsc_u64_ganglion(benchmark::State& s) { spsc_throughput<GanglionQueue, std::uint64_t>(s); }
-void spsc_u64_boost(benchmark::State& s) { spsc_throughput<BoostQueue, std::uint64_t>(s); }
+void spsc_u64_ganglion(benchmark::State& s) {
+  spsc_throughput<GanglionQueue, std::uint64_t>(s);
+}
+void spsc_u64_boost(benchmark::State& s) {
+  spsc_throughput<BoostQueue, std::uint64_t>(s);
+}
 void spsc_u64_moodycamel(benchmark::State& s) {
   spsc_throughput<MoodycamelQueue, std::uint64_t>(s);
 }
-void spsc_64B_ganglion(benchmark::State& s) { spsc_throughput<GanglionQueue, Item64>(s); }
-void spsc_64B_boost(benchmark::State& s) { spsc_throughput<BoostQueue, Item64>(s); }
-void spsc_64B_moodycamel(benchmark::State& s) { spsc_throughput<MoodycamelQueue, Item64>(s); }
+void spsc_64B_ganglion(benchmark::State& s) {
+  spsc_throughput<GanglionQueue, Item64>(s);
+}
+void spsc_64B_boost(benchmark::State& s) {
+  spsc_throughput<BoostQueue, Item64>(s);
+}
+void spsc_64B_moodycamel(benchmark::State& s) {
+  spsc_throughput<MoodycamelQueue, Item64>(s);
+}
 
-BENCHMARK(spsc_u64_ganglion)->Name("spsc_throughput_u64:ganglion")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(spsc_u64_boost)->Name("spsc_throughput_u64:boost_lockfree")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(spsc_u64_moodycamel)->Name("spsc_throughput_u64:moodycamel")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(spsc_64B_ganglion)->Name("spsc_throughput_64B:ganglion")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(spsc_64B_boost)->Name("spsc_throughput_64B:boost_lockfree")->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(spsc_64B_moodycamel)->Name("spsc_throughput_64B:moodycamel")->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(spsc_u64_ganglion)
+    ->Name("spsc_throughput_u64:ganglion")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(spsc_u64_boost)
+    ->Name("spsc_throughput_u64:boost_lockfree")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(spsc_u64_moodycamel)
+    ->Name("spsc_throughput_u64:moodycamel")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(spsc_64B_ganglion)
+    ->Name("spsc_throughput_64B:ganglion")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(spsc_64B_boost)
+    ->Name("spsc_throughput_64B:boost_lockfree")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(spsc_64B_moodycamel)
+    ->Name("spsc_throughput_64B:moodycamel")
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // Single-thread cost of one write followed by one read of the newest value.
 struct MutexValue {
@@ -174,8 +202,12 @@ struct GanglionCell {
   void write(const Item64& x) { c.write(x); }
   Item64 read() { return c.read(); }
 };
-void latest_contended_ganglion(benchmark::State& s) { latest_contended<GanglionCell>(s); }
-void latest_contended_mutex(benchmark::State& s) { latest_contended<MutexValue>(s); }
+void latest_contended_ganglion(benchmark::State& s) {
+  latest_contended<GanglionCell>(s);
+}
+void latest_contended_mutex(benchmark::State& s) {
+  latest_contended<MutexValue>(s);
+}
 BENCHMARK(latest_contended_ganglion)->Name("latest_read_contended_64B:ganglion")->UseRealTime();
 BENCHMARK(latest_contended_mutex)->Name("latest_read_contended_64B:mutex")->UseRealTime();
 

@@ -57,7 +57,8 @@ struct Percentiles {
 };
 
 // Percentiles from a histogram of 1 us bins (cyclictest's), overflow counted as max.
-Percentiles from_bins(const std::vector<std::uint64_t>& bins, std::uint64_t overflow, double max_us) {
+Percentiles from_bins(const std::vector<std::uint64_t>& bins, std::uint64_t overflow,
+                      double max_us) {
   std::uint64_t total = overflow;
   for (auto c : bins) total += c;
   Percentiles p;
@@ -150,12 +151,14 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--priority")) priority = std::atoi(argv[i + 1]);
   }
   if (seconds < 1 || repeats < 1 || priority < 2 || priority > 99) {
-    std::fprintf(stderr, "usage: ganglion-bench-latency [--seconds S>=1] [--repeats R>=1] "
-                         "[--priority 2..99]\n");
+    std::fprintf(stderr,
+                 "usage: ganglion-bench-latency [--seconds S>=1] [--repeats R>=1] "
+                 "[--priority 2..99]\n");
     return 2;
   }
-  std::printf("wake-up latency, us: cyclictest vs ganglion, %d s each, SCHED_FIFO %d/%d, CPUs 0/1\n",
-              seconds, priority, priority - 1);
+  std::printf(
+      "wake-up latency, us: cyclictest vs ganglion, %d s each, SCHED_FIFO %d/%d, CPUs 0/1\n",
+      seconds, priority, priority - 1);
   std::printf("%-6s %-13s | %-29s | %-29s | %s\n", "run", "group", "cyclictest p50 p99 p99.9 max",
               "ganglion p50 p99 p99.9 max", "p99 diff  overruns");
   const char* names[2] = {"4 kHz", "1 kHz"};
@@ -173,10 +176,10 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 2; ++i) {
       const double diff = gan[i].p99 - cyc[i].p99;
       ok = ok && diff <= 10.0;
-      std::printf("%-6d %-13s | %6.0f %6.0f %6.0f %7.0f  | %6.1f %6.1f %6.1f %7.1f  | %+7.1f %8llu\n",
-                  r + 1, names[i], cyc[i].p50, cyc[i].p99, cyc[i].p999, cyc[i].max, gan[i].p50,
-                  gan[i].p99, gan[i].p999, gan[i].max, diff,
-                  static_cast<unsigned long long>(overruns[i]));
+      std::printf(
+          "%-6d %-13s | %6.0f %6.0f %6.0f %7.0f  | %6.1f %6.1f %6.1f %7.1f  | %+7.1f %8llu\n",
+          r + 1, names[i], cyc[i].p50, cyc[i].p99, cyc[i].p999, cyc[i].max, gan[i].p50, gan[i].p99,
+          gan[i].p999, gan[i].max, diff, static_cast<unsigned long long>(overruns[i]));
     }
   }
   std::printf("goal: ganglion p99 within 10 us of cyclictest: %s\n", ok ? "met" : "not met");

@@ -19,7 +19,9 @@ std::string number(double x) {
 }
 }  // namespace
 
-std::string default_config() { return GANGLION_CONFIG_DIR "/mass_spring.yaml"; }
+std::string default_config() {
+  return GANGLION_CONFIG_DIR "/mass_spring.yaml";
+}
 
 SecondOrderSystem system_of(const MassSpringCase& c) {
   return SecondOrderSystem{c.mass, c.stiffness, damping_for_ratio(c.zeta, c.stiffness, c.mass)};
@@ -27,11 +29,11 @@ SecondOrderSystem system_of(const MassSpringCase& c) {
 
 std::unique_ptr<Graph> build_mass_spring_graph(const MassSpringCase& c, const std::string& config) {
   const SecondOrderSystem sys = system_of(c);
-  const GraphSpec spec = load_graph_spec(
-      config, {"plant.mass=" + number(c.mass), "plant.initial_position=[0]",
-               "pd.kp=[" + number(sys.k) + "]", "pd.kd=[" + number(sys.d) + "]",
-               "reference.initial=[0]", "reference.final=[" + number(c.step) + "]",
-               "reference.step_time=0"});
+  const GraphSpec spec =
+      load_graph_spec(config, {"plant.mass=" + number(c.mass), "plant.initial_position=[0]",
+                               "pd.kp=[" + number(sys.k) + "]", "pd.kd=[" + number(sys.d) + "]",
+                               "reference.initial=[0]", "reference.final=[" + number(c.step) + "]",
+                               "reference.step_time=0"});
   // The components keep their plugin libraries loaded; the registry may go.
   PluginRegistry registry;
   return build_unfinalized_graph(spec, registry);

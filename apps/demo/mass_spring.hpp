@@ -50,6 +50,7 @@ struct MassSpringRun {
 
 /// Runs a case in the deterministic executor, recording the plant state
 /// through a telemetry tap.
-MassSpringRun run_mass_spring(const MassSpringCase& c, const std::string& config = default_config());
+MassSpringRun run_mass_spring(const MassSpringCase& c,
+                              const std::string& config = default_config());
 
 }  // namespace ganglion::demo

@@ -4,19 +4,20 @@
 // Prints measured overshoot and 2% settling time next to the closed form.
 // The graph is configs/mass_spring.yaml, loaded through the plugins.
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <vector>
-#include <cstdio>
 
 #include "demo/mass_spring.hpp"
 
 int main() {
   using namespace ganglion;
-  std::printf("ganglion demo: mass-spring-damper (seed 000), m = 1 kg, k = 100 N/m, step 0.1 m\n"
-              "graph %s through the plugin loader, 1 kHz, deterministic executor\n\n",
-              demo::default_config().c_str());
-  std::printf("%6s %9s %9s | %10s %10s | %10s %10s %12s %8s\n", "zeta", "kd", "wn",
-              "overshoot", "analytic", "ts2% [s]", "analytic", "4/(zeta wn)", "error");
+  std::printf(
+      "ganglion demo: mass-spring-damper (seed 000), m = 1 kg, k = 100 N/m, step 0.1 m\n"
+      "graph %s through the plugin loader, 1 kHz, deterministic executor\n\n",
+      demo::default_config().c_str());
+  std::printf("%6s %9s %9s | %10s %10s | %10s %10s %12s %8s\n", "zeta", "kd", "wn", "overshoot",
+              "analytic", "ts2% [s]", "analytic", "4/(zeta wn)", "error");
   int failures = 0;
   for (const double zeta : {1.0, 0.2, 2.0}) {
     demo::MassSpringCase c;

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <atomic>
 #include <boost/program_options.hpp>
-#include <thread>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/errors.hpp"
@@ -37,7 +37,8 @@ const char* kUsage =
     "usage: ganglion <command> [options]\n"
     "\n"
     "commands:\n"
-    "  run FILE     run a graph in real time (--deterministic: simulated clock, as fast as possible)\n"
+    "  run FILE     run a graph in real time (--deterministic: simulated clock, as fast as "
+    "possible)\n"
     "  check FILE   validate a graph without running it\n"
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
@@ -73,8 +74,8 @@ Parsed parse(const std::vector<std::string>& args, const po::options_description
 
 po::options_description graph_options(const std::string& title) {
   po::options_description o(title);
-  o.add_options()("help,h", "show this help")(
-      "file", po::value<std::string>(), "graph config (YAML)")(
+  o.add_options()("help,h", "show this help")("file", po::value<std::string>(),
+                                              "graph config (YAML)")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "override a parameter: component.param=value (repeatable)")(
       "plugin-path", po::value<std::vector<std::string>>()->composing(),
@@ -172,8 +173,8 @@ void drain_logs(Graph& graph, std::ostream& err) {
     LogRecord r;
     while (g.log->try_pop(r)) {
       err << std::fixed << std::setprecision(3) << "[" << static_cast<double>(r.time_ns) * 1e-9
-          << " " << g.spec.name << " " << r.component << " " << to_string(r.level) << "] "
-          << r.text << "\n";
+          << " " << g.spec.name << " " << r.component << " " << to_string(r.level) << "] " << r.text
+          << "\n";
     }
   }
 }
@@ -232,10 +233,11 @@ OverrunPolicy parse_overrun(const std::string& s) {
 int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const std::string usage =
       "usage: ganglion run FILE [--deterministic] [--duration S] [--set component.param=value]...\n"
-      "                        [--record component.port=FILE.csv]... [--overrun skip|catch_up|stop]";
+      "                        [--record component.port=FILE.csv]... [--overrun "
+      "skip|catch_up|stop]";
   auto options = graph_options("run options");
-  options.add_options()(
-      "deterministic", "run every thread in this one on a simulated clock, as fast as possible")(
+  options.add_options()("deterministic",
+                        "run every thread in this one on a simulated clock, as fast as possible")(
       "duration", po::value<double>(),
       "seconds to run (simulated with --deterministic; else wall clock, default: until Ctrl-C)")(
       "record", po::value<std::vector<std::string>>()->composing(),
@@ -276,7 +278,9 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   const auto total = static_cast<std::int64_t>(std::llround(duration * 1e9));
   const auto wall0 = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
 
   if (deterministic) {
     DeterministicExecutor exec(*graph);
@@ -312,14 +316,16 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     struct sigaction sa {};
     sa.sa_handler = &on_signal;
     sigemptyset(&sa.sa_mask);
-    struct sigaction old_int {}, old_term {};
+    struct sigaction old_int {
+    }, old_term{};
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
     exec.start();
     for (const auto& w : exec.warnings()) err << "ganglion: warning: " << w << "\n";
     while (!exec.stop_requested() && (total == 0 || exec.elapsed_ns() < total)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(
-          total == 0 ? 100 : std::clamp<std::int64_t>((total - exec.elapsed_ns()) / 1'000'000, 1, 100)));
+          total == 0 ? 100
+                     : std::clamp<std::int64_t>((total - exec.elapsed_ns()) / 1'000'000, 1, 100)));
       drain(*graph, recordings, err);
     }
     exec.stop();

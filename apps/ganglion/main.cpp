@@ -3,4 +3,6 @@
 
 #include "cli.hpp"
 
-int main(int argc, char** argv) { return ganglion::cli::main(argc, argv, std::cout, std::cerr); }
+int main(int argc, char** argv) {
+  return ganglion::cli::main(argc, argv, std::cout, std::cerr);
+}

@@ -26,7 +26,9 @@ void Pd::on_configure(const Params& params) {
   hold_q_.setZero(n);
 }
 
-void Pd::on_activate() { holding_ = false; }
+void Pd::on_activate() {
+  holding_ = false;
+}
 
 UpdateStatus Pd::update(const Tick&) noexcept {
   if (!state.has_value()) return UpdateStatus::ok;  // nothing measured yet

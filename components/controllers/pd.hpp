@@ -18,12 +18,13 @@ namespace ganglion::components {
 class Pd final : public Component {
  public:
   static constexpr const char* kType = "controllers.pd";
-  static constexpr const char* kDoc = "joint PD: tau = kp (q_ref - q) + kd (qdot_ref - qdot) + tau_ff";
+  static constexpr const char* kDoc =
+      "joint PD: tau = kp (q_ref - q) + kd (qdot_ref - qdot) + tau_ff";
   static std::vector<ParamSpec> param_specs();
 
   Input<JointState> state{this, "state", "measured joint state (n)"};
-  Input<JointCommand> reference{this, "reference", "desired q, qdot and feed-forward effort (n)",
-                                {.required = false}};
+  Input<JointCommand> reference{
+      this, "reference", "desired q, qdot and feed-forward effort (n)", {.required = false}};
   Output<JointEffort> effort{this, "effort", "commanded joint efforts (n), N*m or N"};
 
  protected:

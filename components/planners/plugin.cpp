@@ -1,12 +1,14 @@
 // The ganglion_planners plugin: the standard planners components.
-#include "planners/step.hpp"
 #include "runtime/plugin.hpp"
+#include "planners/step.hpp"
 
 namespace {
 
 ganglion::PluginDescriptor describe() {
   using namespace ganglion::components;
-  return {"ganglion_planners", GANGLION_PLUGIN_VERSION, ganglion::kRuntimeAbiVersion,
+  return {"ganglion_planners",
+          GANGLION_PLUGIN_VERSION,
+          ganglion::kRuntimeAbiVersion,
           {ganglion::component_type<Step>()}};
 }
 

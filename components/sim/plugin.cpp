@@ -1,12 +1,14 @@
 // The ganglion_sim plugin: the standard sim components.
-#include "sim/point_mass.hpp"
 #include "runtime/plugin.hpp"
+#include "sim/point_mass.hpp"
 
 namespace {
 
 ganglion::PluginDescriptor describe() {
   using namespace ganglion::components;
-  return {"ganglion_sim", GANGLION_PLUGIN_VERSION, ganglion::kRuntimeAbiVersion,
+  return {"ganglion_sim",
+          GANGLION_PLUGIN_VERSION,
+          ganglion::kRuntimeAbiVersion,
           {ganglion::component_type<PointMass>()}};
 }
 

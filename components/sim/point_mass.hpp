@@ -23,8 +23,8 @@ class PointMass final : public Component {
   static constexpr const char* kDoc = "n point masses m x'' = u, semi-implicit Euler";
   static std::vector<ParamSpec> param_specs();
 
-  Input<JointEffort> effort{this, "effort", "applied force per mass (n), N",
-                            {.required = false, .feedthrough = false}};
+  Input<JointEffort> effort{
+      this, "effort", "applied force per mass (n), N", {.required = false, .feedthrough = false}};
   Output<JointState> state{this, "state", "position (m), velocity (m/s), applied force (N)"};
 
  protected:
@@ -34,9 +34,9 @@ class PointMass final : public Component {
   void advance(const Tick& tick) noexcept override;
 
  private:
-  double mass_ = 1.0;      // kg
-  JointVector x0_, v0_;    // initial positions (n), m; velocities (n), m/s
-  JointState now_;         // current state (n)
+  double mass_ = 1.0;    // kg
+  JointVector x0_, v0_;  // initial positions (n), m; velocities (n), m/s
+  JointState now_;       // current state (n)
 };
 
 }  // namespace ganglion::components

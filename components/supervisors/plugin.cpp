@@ -6,7 +6,9 @@ namespace {
 
 ganglion::PluginDescriptor describe() {
   using namespace ganglion::components;
-  return {"ganglion_supervisors", GANGLION_PLUGIN_VERSION, ganglion::kRuntimeAbiVersion,
+  return {"ganglion_supervisors",
+          GANGLION_PLUGIN_VERSION,
+          ganglion::kRuntimeAbiVersion,
           {ganglion::component_type<StateMonitor>()}};
 }
 

@@ -18,7 +18,9 @@ void StateMonitor::on_configure(const Params& params) {
   stale_after_ns_ = static_cast<std::int64_t>(std::llround(params.real("stale_after") * 1e9));
 }
 
-void StateMonitor::on_activate() { last_ok_ = true; }
+void StateMonitor::on_activate() {
+  last_ok_ = true;
+}
 
 UpdateStatus StateMonitor::update(const Tick& tick) noexcept {
   bool now_ok = state.has_value() && tick.time_ns - state.sample().stamp_ns <= stale_after_ns_;

@@ -142,10 +142,14 @@ class QueueChannel final : public Channel<T> {
 template <class T>
 std::unique_ptr<Channel<T>> make_channel(ChannelKind kind, std::size_t capacity) {
   switch (kind) {
-    case ChannelKind::direct: return std::make_unique<DirectChannel<T>>();
-    case ChannelKind::latest: return std::make_unique<LatestChannel<T>>();
-    case ChannelKind::queue: return std::make_unique<QueueChannel<T>>(capacity);
-    case ChannelKind::delay: return std::make_unique<DelayChannel<T>>();
+    case ChannelKind::direct:
+      return std::make_unique<DirectChannel<T>>();
+    case ChannelKind::latest:
+      return std::make_unique<LatestChannel<T>>();
+    case ChannelKind::queue:
+      return std::make_unique<QueueChannel<T>>(capacity);
+    case ChannelKind::delay:
+      return std::make_unique<DelayChannel<T>>();
   }
   return nullptr;
 }

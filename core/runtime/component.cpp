@@ -10,30 +10,42 @@ namespace ganglion {
 
 const char* to_string(State state) {
   switch (state) {
-    case State::unconfigured: return "unconfigured";
-    case State::inactive: return "inactive";
-    case State::active: return "active";
-    case State::error: return "error";
+    case State::unconfigured:
+      return "unconfigured";
+    case State::inactive:
+      return "inactive";
+    case State::active:
+      return "active";
+    case State::error:
+      return "error";
   }
   return "?";
 }
 
 const char* to_string(LogLevel level) {
   switch (level) {
-    case LogLevel::debug: return "debug";
-    case LogLevel::info: return "info";
-    case LogLevel::warning: return "warning";
-    case LogLevel::error: return "error";
+    case LogLevel::debug:
+      return "debug";
+    case LogLevel::info:
+      return "info";
+    case LogLevel::warning:
+      return "warning";
+    case LogLevel::error:
+      return "error";
   }
   return "?";
 }
 
 const char* to_string(ChannelKind kind) {
   switch (kind) {
-    case ChannelKind::direct: return "direct";
-    case ChannelKind::latest: return "latest";
-    case ChannelKind::queue: return "queue";
-    case ChannelKind::delay: return "delay";
+    case ChannelKind::direct:
+      return "direct";
+    case ChannelKind::latest:
+      return "latest";
+    case ChannelKind::queue:
+      return "queue";
+    case ChannelKind::delay:
+      return "delay";
   }
   return "?";
 }
@@ -58,9 +70,13 @@ OutputBase::OutputBase(Component* owner, std::string name, std::string doc, cons
   owner->register_port(this, nullptr, this);
 }
 
-std::int64_t PortBase::now_ns() const { return owner_->now_ns(); }
+std::int64_t PortBase::now_ns() const {
+  return owner_->now_ns();
+}
 
-std::string Component::label() const { return "component '" + name_ + "' (" + type_ + ")"; }
+std::string Component::label() const {
+  return "component '" + name_ + "' (" + type_ + ")";
+}
 
 void Component::set_identity(std::string name, std::string type) {
   name_ = std::move(name);

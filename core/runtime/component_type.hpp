@@ -20,9 +20,9 @@ struct ComponentType {
   /// long as this type, or a component made from it, exists. Declared
   /// first so that it is released last. Empty for built-in types.
   std::shared_ptr<const void> library;
-  std::string name;                ///< role-prefixed: "controllers.pd"
-  std::string doc;                 ///< one line
-  std::vector<ParamSpec> params;   ///< declared parameters
+  std::string name;               ///< role-prefixed: "controllers.pd"
+  std::string doc;                ///< one line
+  std::vector<ParamSpec> params;  ///< declared parameters
   std::function<std::unique_ptr<Component>()> factory;
 };
 

@@ -19,9 +19,9 @@ namespace ganglion {
 
 /// Outcome of a run.
 struct RunStatus {
-  std::uint64_t ticks = 0;       ///< group ticks run by this call
-  bool faulted = false;          ///< a component entered `error`; the run stopped
-  std::string fault;             ///< "<component>: <reason>" of the first fault
+  std::uint64_t ticks = 0;  ///< group ticks run by this call
+  bool faulted = false;     ///< a component entered `error`; the run stopped
+  std::string fault;        ///< "<component>: <reason>" of the first fault
 };
 
 /// Single-threaded executor on a simulated clock.

@@ -33,9 +33,12 @@ std::int64_t period_ns(const RateGroupSpec& group) {
 
 const char* to_string(ConnectionPolicy policy) {
   switch (policy) {
-    case ConnectionPolicy::latest: return "latest";
-    case ConnectionPolicy::queue: return "queue";
-    case ConnectionPolicy::delay: return "delay";
+    case ConnectionPolicy::latest:
+      return "latest";
+    case ConnectionPolicy::queue:
+      return "queue";
+    case ConnectionPolicy::delay:
+      return "delay";
   }
   return "?";
 }
@@ -43,7 +46,8 @@ const char* to_string(ConnectionPolicy policy) {
 void Graph::add_group(RateGroupSpec spec) {
   if (finalized_) throw GraphError("graph: cannot add group '" + spec.name + "' after finalize()");
   for (const auto& g : groups_) {
-    if (g.spec.name == spec.name) throw GraphError("graph: two groups are named '" + spec.name + "'");
+    if (g.spec.name == spec.name)
+      throw GraphError("graph: two groups are named '" + spec.name + "'");
   }
   if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz) || spec.rate_hz > 1e6) {
     throw GraphError("group '" + spec.name + "': rate_hz must be in (0, 1e6], found " +
@@ -74,8 +78,8 @@ Component& Graph::add(const std::string& name, const std::string& type,
   }
   if (index == groups_.size()) {
     throw GraphError("component '" + name + "' (" + type + "): unknown group '" + group + "'" +
-                     did_you_mean(group, names) + "; groups are: " +
-                     (names.empty() ? std::string("none") : [&] {
+                     did_you_mean(group, names) +
+                     "; groups are: " + (names.empty() ? std::string("none") : [&] {
                        std::string s;
                        for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
                        return s;
@@ -140,11 +144,10 @@ Graph::Endpoint Graph::resolve(const std::string& endpoint, PortDirection expect
                      "s are: " + port_list(*c, expected));
   }
   if (port->direction() != expected) {
-    throw GraphError("connection '" + connection + "': '" + endpoint + "' is an " +
-                     direction_name(port->direction()) + ", expected an " +
-                     direction_name(expected) + (expected == PortDirection::output
-                                                     ? " on the left of '->'"
-                                                     : " on the right of '->'"));
+    throw GraphError(
+        "connection '" + connection + "': '" + endpoint + "' is an " +
+        direction_name(port->direction()) + ", expected an " + direction_name(expected) +
+        (expected == PortDirection::output ? " on the left of '->'" : " on the right of '->'"));
   }
   return Endpoint{node_index(*c), port};
 }
@@ -161,8 +164,8 @@ void Graph::connect(const std::string& from, const std::string& to, ConnectionOp
   }
   for (const auto& c : connections_) {
     if (c.to == to) {
-      throw GraphError("connection '" + connection + "': input '" + to +
-                       "' is already fed by '" + c.from + "'; an input takes one connection");
+      throw GraphError("connection '" + connection + "': input '" + to + "' is already fed by '" +
+                       c.from + "'; an input takes one connection");
     }
   }
   const bool same_group = nodes_[out.node].group == nodes_[in.node].group;
@@ -192,7 +195,8 @@ void Graph::connect(const std::string& from, const std::string& to, ConnectionOp
   auto& input = static_cast<InputBase&>(*in.port);
   channels_.push_back(output.connect_to(input, kind, options.capacity));
   ChannelBase* channel = channels_.back().get();
-  if (kind == ChannelKind::delay) groups_[nodes_[out.node].group].end_tick_channels.push_back(channel);
+  if (kind == ChannelKind::delay)
+    groups_[nodes_[out.node].group].end_tick_channels.push_back(channel);
   connections_.push_back(ConnectionInfo{from, to, options, kind, channel});
 }
 

@@ -70,9 +70,9 @@ struct ConnectionInfo {
 struct ScheduledGroup {
   RateGroupSpec spec;
   std::int64_t period_ns = 0;
-  std::vector<Component*> order;                 ///< update order (see file comment)
-  std::vector<ChannelBase*> end_tick_channels;   ///< delay channels written in this group
-  std::unique_ptr<LogQueue> log;                 ///< the group's telemetry log queue
+  std::vector<Component*> order;                ///< update order (see file comment)
+  std::vector<ChannelBase*> end_tick_channels;  ///< delay channels written in this group
+  std::unique_ptr<LogQueue> log;                ///< the group's telemetry log queue
 };
 
 /// The control graph.

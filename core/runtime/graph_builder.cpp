@@ -68,8 +68,11 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
         value = x;
         break;
       }
-      case ParamType::string: value = raw.scalar; break;
-      case ParamType::real_vector: break;  // handled above
+      case ParamType::string:
+        value = raw.scalar;
+        break;
+      case ParamType::real_vector:
+        break;  // handled above
     }
   }
   try {

@@ -48,23 +48,26 @@ ConnectionOptions parse_connection_policy(const std::string& text) {
 
 std::string to_string(const ConnectionOptions& o) {
   switch (o.policy) {
-    case ConnectionPolicy::latest: return "latest";
-    case ConnectionPolicy::queue: return "queue(" + std::to_string(o.capacity) + ")";
-    case ConnectionPolicy::delay: return "delay(1)";
+    case ConnectionPolicy::latest:
+      return "latest";
+    case ConnectionPolicy::queue:
+      return "queue(" + std::to_string(o.capacity) + ")";
+    case ConnectionPolicy::delay:
+      return "delay(1)";
   }
   return "?";
 }
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"ganglion", "plugins", "plugin_path", "threads",
-                                           "components", "connections"};
+const std::vector<std::string> kTopKeys = {"ganglion", "plugins",    "plugin_path",
+                                           "threads",  "components", "connections"};
 const std::vector<std::string> kIncludeKeys = {"ganglion", "plugins", "components", "connections",
                                                "expose"};
 const std::vector<std::string> kBodyKeys = {"components", "connections", "expose"};
 const std::vector<std::string> kThreadKeys = {"rate_hz", "priority", "cpu"};
-const std::vector<std::string> kEntryKeys = {"type", "thread", "params", "composite", "include",
-                                             "set"};
+const std::vector<std::string> kEntryKeys = {"type",      "thread",  "params",
+                                             "composite", "include", "set"};
 const std::vector<std::string> kConnectionKeys = {"from", "to", "policy"};
 
 std::string trim(const std::string& s) {
@@ -145,8 +148,8 @@ class Loader {
   // What a name means inside one composite body.
   struct Local {
     bool composite = false;
-    std::string scoped;                           // leaf: scoped component name
-    std::map<std::string, std::string> exposed;   // composite: port -> leaf endpoint
+    std::string scoped;                          // leaf: scoped component name
+    std::map<std::string, std::string> exposed;  // composite: port -> leaf endpoint
   };
   using Scope = std::map<std::string, Local>;
 
@@ -197,22 +200,23 @@ class Loader {
       if (t.has("priority")) {
         g.priority = static_cast<int>(t.integer("priority"));
         if (g.priority < 0 || g.priority > 99) {
-          fail(location(file, t.get("priority")),
-               "thread '" + name + "': priority must be in [0, 99], found " +
-                   std::to_string(g.priority));
+          fail(location(file, t.get("priority")), "thread '" + name +
+                                                      "': priority must be in [0, 99], found " +
+                                                      std::to_string(g.priority));
         }
       }
       if (t.has("cpu")) {
         g.cpu = static_cast<int>(t.integer("cpu"));
         if (g.cpu < -1 || g.cpu > 1023) {
-          fail(location(file, t.get("cpu")),
-               "thread '" + name + "': cpu must be -1 (any) or a CPU number, found " +
-                   std::to_string(g.cpu));
+          fail(location(file, t.get("cpu")), "thread '" + name +
+                                                 "': cpu must be -1 (any) or a CPU number, found " +
+                                                 std::to_string(g.cpu));
         }
       }
       spec_.threads.push_back(g);
     }
-    if (spec_.threads.empty()) fail(top.where("threads"), "'threads' must define at least one thread");
+    if (spec_.threads.empty())
+      fail(top.where("threads"), "'threads' must define at least one thread");
   }
 
   std::string thread_for(const std::string& given, const std::optional<std::string>& inherited,
@@ -220,8 +224,9 @@ class Loader {
     std::string t = !given.empty() ? given : inherited.value_or("");
     if (t.empty()) {
       if (spec_.threads.size() == 1) return spec_.threads.front().name;
-      fail(where, "component '" + component + "' has no 'thread' (and no enclosing composite "
-                                              "gives one); there are " +
+      fail(where, "component '" + component +
+                      "' has no 'thread' (and no enclosing composite "
+                      "gives one); there are " +
                       std::to_string(spec_.threads.size()) + " threads");
     }
     std::vector<std::string> names;
@@ -249,9 +254,11 @@ class Loader {
       const StrictMap e(node, f, "component '" + scoped + "'", kEntryKeys);
       const int kinds = e.has("type") + e.has("composite") + e.has("include");
       if (kinds != 1) {
-        fail(where, "component '" + scoped + "' needs exactly one of 'type' (a component), "
-                                             "'composite' (an inline subgraph) or 'include' (a "
-                                             "subgraph file), found " + std::to_string(kinds));
+        fail(where, "component '" + scoped +
+                        "' needs exactly one of 'type' (a component), "
+                        "'composite' (an inline subgraph) or 'include' (a "
+                        "subgraph file), found " +
+                        std::to_string(kinds));
       }
       const std::string given_thread = e.has("thread") ? e.string("thread") : "";
       if (e.has("type")) {
@@ -272,9 +279,9 @@ class Loader {
       }
       if (e.has("params")) fail(e.where("params"), "composites take 'set', not 'params'");
       const std::optional<std::string> inner_thread =
-          given_thread.empty() ? thread
-                               : std::optional<std::string>(thread_for(given_thread, thread, where,
-                                                                       scoped));
+          given_thread.empty()
+              ? thread
+              : std::optional<std::string>(thread_for(given_thread, thread, where, scoped));
       Scope inner;
       std::map<std::string, std::string> exposed;
       spec_.composites.push_back(CompositeSpec{scoped, f, where});
@@ -333,13 +340,15 @@ class Loader {
     const std::string rel = yaml::scalar(inc, f, "a file name");
     const fs::path path = (file.parent_path() / rel).lexically_normal();
     if (!fs::is_regular_file(path)) {
-      fail(location(f, inc), "include '" + rel + "': no such file (looked for " + path.string() + ")");
+      fail(location(f, inc),
+           "include '" + rel + "': no such file (looked for " + path.string() + ")");
     }
     const fs::path canonical = fs::weakly_canonical(path);
     const auto again = std::find(include_stack_.begin(), include_stack_.end(), canonical);
     if (again != include_stack_.end()) {
       std::string chain;
-      for (auto it = again; it != include_stack_.end(); ++it) chain += it->filename().string() + " -> ";
+      for (auto it = again; it != include_stack_.end(); ++it)
+        chain += it->filename().string() + " -> ";
       fail(location(f, inc), "include cycle: " + chain + canonical.filename().string());
     }
     const std::string pf = path.string();
@@ -378,7 +387,8 @@ class Loader {
         list += (list.empty() ? "" : ", ") + p;
       }
       fail(where, what + ": composite '" + it->second.scoped + "' exposes no port '" + port + "'" +
-                      did_you_mean(port, ports) + "; it exposes: " + (list.empty() ? "none" : list));
+                      did_you_mean(port, ports) +
+                      "; it exposes: " + (list.empty() ? "none" : list));
     }
     return ex->second;
   }
@@ -392,8 +402,9 @@ class Loader {
       const auto bracket = text.find('[');
       if (bracket != std::string::npos) {
         if (text.back() != ']') {
-          fail(where, "connection '" + node.Scalar() + "': the policy goes in brackets at the end, "
-                                                       "e.g. 'a.out -> b.in [queue(8)]'");
+          fail(where, "connection '" + node.Scalar() +
+                          "': the policy goes in brackets at the end, "
+                          "e.g. 'a.out -> b.in [queue(8)]'");
         }
         policy = trim(text.substr(bracket + 1, text.size() - bracket - 2));
         text = text.substr(0, bracket);

@@ -30,8 +30,8 @@ struct SourceLocation {
 /// converted once the component's declared parameter types are known.
 struct RawParam {
   bool is_list = false;
-  std::string scalar;               ///< when !is_list
-  std::vector<std::string> list;    ///< when is_list
+  std::string scalar;             ///< when !is_list
+  std::vector<std::string> list;  ///< when is_list
   SourceLocation where;
 };
 
@@ -62,12 +62,12 @@ struct CompositeSpec {
 
 /// A flattened graph description.
 struct GraphSpec {
-  std::filesystem::path file;                     ///< the top-level config
+  std::filesystem::path file;  ///< the top-level config
   int schema_version = 1;
-  std::vector<std::string> plugins;               ///< names or paths, in order
-  std::vector<std::filesystem::path> plugin_path; ///< directories, absolute
-  std::vector<RateGroupSpec> threads;             ///< in declaration order
-  std::vector<ComponentSpec> components;          ///< in declaration order (depth first)
+  std::vector<std::string> plugins;                ///< names or paths, in order
+  std::vector<std::filesystem::path> plugin_path;  ///< directories, absolute
+  std::vector<RateGroupSpec> threads;              ///< in declaration order
+  std::vector<ComponentSpec> components;           ///< in declaration order (depth first)
   std::vector<ConnectionSpec> connections;
   std::vector<CompositeSpec> composites;
 };

@@ -10,11 +10,16 @@ namespace ganglion {
 
 const char* to_string(ParamType type) {
   switch (type) {
-    case ParamType::boolean: return "bool";
-    case ParamType::integer: return "int";
-    case ParamType::real: return "real";
-    case ParamType::string: return "string";
-    case ParamType::real_vector: return "real[]";
+    case ParamType::boolean:
+      return "bool";
+    case ParamType::integer:
+      return "int";
+    case ParamType::real:
+      return "real";
+    case ParamType::string:
+      return "string";
+    case ParamType::real_vector:
+      return "real[]";
   }
   return "?";
 }
@@ -50,7 +55,9 @@ Params& Params::set(const std::string& name, ParamValue value) {
   return *this;
 }
 
-bool Params::has(const std::string& name) const { return values_.count(name) != 0; }
+bool Params::has(const std::string& name) const {
+  return values_.count(name) != 0;
+}
 
 const ParamValue& Params::get(const std::string& name) const {
   const auto it = values_.find(name);
@@ -154,7 +161,8 @@ Params resolve_params(const std::vector<ParamSpec>& specs, const Params& given,
     bool known = false;
     for (const auto& d : declared) known = known || d == name;
     if (!known) {
-      throw ConfigError(owner + ": unknown parameter '" + name + "'" + did_you_mean(name, declared));
+      throw ConfigError(owner + ": unknown parameter '" + name + "'" +
+                        did_you_mean(name, declared));
     }
   }
 

@@ -34,10 +34,11 @@ struct ParamSpec {
   std::string name;                         ///< e.g. "kp"
   ParamType type = ParamType::real;         ///< value type
   std::optional<ParamValue> default_value;  ///< none: the parameter is required
-  double min = -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and each element
-  double max = std::numeric_limits<double>::infinity();   ///< inclusive
-  std::string unit;                         ///< e.g. "N*m/rad"; empty if dimensionless
-  std::string doc;                          ///< one line
+  double min =
+      -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and each element
+  double max = std::numeric_limits<double>::infinity();  ///< inclusive
+  std::string unit;                                      ///< e.g. "N*m/rad"; empty if dimensionless
+  std::string doc;                                       ///< one line
 };
 
 /// A set of named parameter values. Getters throw ConfigError naming the

@@ -25,10 +25,10 @@ namespace ganglion {
 
 /// What a plugin declares about itself.
 struct PluginDescriptor {
-  std::string name;                 ///< plugin name, e.g. "ganglion_controllers"
-  std::string version;              ///< the plugin's own version
-  std::uint32_t abi_version = 0;    ///< kRuntimeAbiVersion the plugin was built against
-  std::vector<ComponentType> types; ///< component types, role-prefixed names
+  std::string name;                  ///< plugin name, e.g. "ganglion_controllers"
+  std::string version;               ///< the plugin's own version
+  std::uint32_t abi_version = 0;     ///< kRuntimeAbiVersion the plugin was built against
+  std::vector<ComponentType> types;  ///< component types, role-prefixed names
 };
 
 /// Signature of the entry point.

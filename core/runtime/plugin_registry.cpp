@@ -2,8 +2,8 @@
 
 #include <dlfcn.h>
 
-#include <boost/dll/shared_library.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <exception>
 #include <sstream>
@@ -80,8 +80,8 @@ const LoadedPlugin& PluginRegistry::load(const fs::path& path) {
   if (ec || !lib->library.is_loaded()) {
     // Report the dynamic loader's own text, not the errno Boost attaches.
     const char* text = dlerror();
-    throw ConfigError(where + ": cannot be loaded: " +
-                      (text != nullptr ? std::string(text) : ec.message()));
+    throw ConfigError(
+        where + ": cannot be loaded: " + (text != nullptr ? std::string(text) : ec.message()));
   }
   if (!lib->library.has(kPluginEntryPoint)) {
     throw ConfigError(where + ": not a ganglion plugin: it exports no '" +
@@ -131,7 +131,9 @@ void PluginRegistry::add(ComponentType type, const std::string& provider) {
   types_.emplace(name, Entry{std::move(type), provider});
 }
 
-bool PluginRegistry::has(const std::string& name) const { return types_.count(name) != 0; }
+bool PluginRegistry::has(const std::string& name) const {
+  return types_.count(name) != 0;
+}
 
 std::vector<std::string> PluginRegistry::type_names() const {
   std::vector<std::string> names;

@@ -1,11 +1,11 @@
 #include "runtime/realtime_executor.hpp"
 
+#include <fcntl.h>
 #include <pthread.h>
 #include <sched.h>
-#include <fcntl.h>
 #include <sys/mman.h>
-#include <unistd.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -47,7 +47,9 @@ int default_set_affinity(pthread_t thread, int cpu) {
   return pthread_setaffinity_np(thread, sizeof set, &set);
 }
 
-int default_lock_all_memory() { return mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? 0 : errno; }
+int default_lock_all_memory() {
+  return mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? 0 : errno;
+}
 
 // Touches `bytes` of this thread's stack so that its pages are mapped (and,
 // with mlockall, locked) before the loop starts.
@@ -67,9 +69,12 @@ void bump(std::atomic<std::uint64_t>& c, std::uint64_t by = 1) noexcept {
 
 const char* to_string(OverrunPolicy policy) {
   switch (policy) {
-    case OverrunPolicy::skip: return "skip";
-    case OverrunPolicy::catch_up: return "catch_up";
-    case OverrunPolicy::stop: return "stop";
+    case OverrunPolicy::skip:
+      return "skip";
+    case OverrunPolicy::catch_up:
+      return "catch_up";
+    case OverrunPolicy::stop:
+      return "stop";
   }
   return "?";
 }
@@ -107,9 +112,13 @@ RealtimeExecutor::RealtimeExecutor(Graph& graph, RealtimeOptions options)
   }
 }
 
-RealtimeExecutor::~RealtimeExecutor() { stop(); }
+RealtimeExecutor::~RealtimeExecutor() {
+  stop();
+}
 
-void RealtimeExecutor::request_stop() noexcept { stop_.store(true, std::memory_order_release); }
+void RealtimeExecutor::request_stop() noexcept {
+  stop_.store(true, std::memory_order_release);
+}
 
 std::int64_t RealtimeExecutor::elapsed_ns() const noexcept {
   const std::int64_t t0 = t0_.load(std::memory_order_acquire);
@@ -282,13 +291,14 @@ std::string format_statistics(const RealtimeExecutor& executor) {
   for (const auto& s : executor.statistics()) {
     const auto& w = s->wakeup_latency;
     const auto& t = s->tick_time;
-    std::snprintf(line, sizeof line,
-                  "%-14s %6.0f Hz %9llu %9llu %9llu | %7.1f %7.1f %7.1f %8.1f | %6.1f %6.1f %7.1f\n",
-                  s->name.c_str(), s->rate_hz, static_cast<unsigned long long>(s->ticks.load()),
-                  static_cast<unsigned long long>(s->overruns.load()),
-                  static_cast<unsigned long long>(s->skipped_releases.load()), us(w.percentile(0.5)),
-                  us(w.percentile(0.99)), us(w.percentile(0.999)), us(w.max()),
-                  us(t.percentile(0.5)), us(t.percentile(0.99)), us(t.max()));
+    std::snprintf(
+        line, sizeof line,
+        "%-14s %6.0f Hz %9llu %9llu %9llu | %7.1f %7.1f %7.1f %8.1f | %6.1f %6.1f %7.1f\n",
+        s->name.c_str(), s->rate_hz, static_cast<unsigned long long>(s->ticks.load()),
+        static_cast<unsigned long long>(s->overruns.load()),
+        static_cast<unsigned long long>(s->skipped_releases.load()), us(w.percentile(0.5)),
+        us(w.percentile(0.99)), us(w.percentile(0.999)), us(w.max()), us(t.percentile(0.5)),
+        us(t.percentile(0.99)), us(t.max()));
     o << line;
     for (std::size_t i = 0; i < s->component_names.size(); ++i) {
       const auto& c = s->component_time[i];

@@ -55,9 +55,9 @@ const char* to_string(OverrunPolicy policy);
 /// Options of the real-time executor.
 struct RealtimeOptions {
   OverrunPolicy overrun = OverrunPolicy::skip;
-  int max_catch_up = 10;      ///< catch_up: missed releases run back to back, at most
-  int stop_after = 10;        ///< stop: consecutive overruns that end the run
-  bool lock_memory = true;    ///< mlockall(MCL_CURRENT | MCL_FUTURE)
+  int max_catch_up = 10;    ///< catch_up: missed releases run back to back, at most
+  int stop_after = 10;      ///< stop: consecutive overruns that end the run
+  bool lock_memory = true;  ///< mlockall(MCL_CURRENT | MCL_FUTURE)
   /// Holds /dev/cpu_dma_latency at this value (us) while running, so that
   /// idle CPUs stay out of deep sleep states whose exit latency would add to
   /// every wake-up (what cyclictest does too). -1 leaves it alone.
@@ -75,9 +75,9 @@ struct RealtimeOptions {
 struct GroupStatistics {
   std::string name;
   double rate_hz = 0;
-  LatencyHistogram wakeup_latency;            ///< actual minus scheduled release, ns
-  LatencyHistogram tick_time;                 ///< whole tick, ns
-  std::vector<std::string> component_names;  ///< in update order
+  LatencyHistogram wakeup_latency;                     ///< actual minus scheduled release, ns
+  LatencyHistogram tick_time;                          ///< whole tick, ns
+  std::vector<std::string> component_names;            ///< in update order
   std::unique_ptr<LatencyHistogram[]> component_time;  ///< per component, ns
   std::atomic<std::uint64_t> ticks{0};
   std::atomic<std::uint64_t> overruns{0};

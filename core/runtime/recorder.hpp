@@ -58,7 +58,8 @@ void for_each_field(const T& value, auto&& emit) {
   if constexpr (std::is_arithmetic_v<T>) {
     for_each_scalar("value", value, emit);
   } else {
-    value.visit_fields([&](const char* name, const auto& field) { for_each_scalar(name, field, emit); });
+    value.visit_fields(
+        [&](const char* name, const auto& field) { for_each_scalar(name, field, emit); });
   }
 }
 
@@ -78,18 +79,16 @@ class TypedRecordingTap final : public RecordingTap {
     while (queue_.pop(s)) {
       if (!header_written_) {
         std::fputs("t,seq", out);
-        detail::for_each_field(s.value, [&](const std::string& n, double) {
-          std::fprintf(out, ",%s", n.c_str());
-        });
+        detail::for_each_field(
+            s.value, [&](const std::string& n, double) { std::fprintf(out, ",%s", n.c_str()); });
         std::fputc('\n', out);
         header_written_ = true;
       }
       std::fprintf(out, "%.9f,%llu", static_cast<double>(s.stamp_ns) * 1e-9,
                    static_cast<unsigned long long>(s.seq));
       // %.17g: doubles round-trip exactly, so recordings compare bit for bit.
-      detail::for_each_field(s.value, [&](const std::string&, double x) {
-        std::fprintf(out, ",%.17g", x);
-      });
+      detail::for_each_field(s.value,
+                             [&](const std::string&, double x) { std::fprintf(out, ",%.17g", x); });
       std::fputc('\n', out);
       ++rows;
     }

@@ -11,9 +11,9 @@ namespace ganglion {
 /// a missing value from a stale one.
 template <class T>
 struct Sample {
-  T value{};                   ///< the payload (fixed capacity: copying never allocates)
-  std::int64_t stamp_ns = 0;   ///< release time of the tick that wrote it, ns
-  std::uint64_t seq = 0;       ///< 1 for the first write of the output, 0 if never written
+  T value{};                  ///< the payload (fixed capacity: copying never allocates)
+  std::int64_t stamp_ns = 0;  ///< release time of the tick that wrote it, ns
+  std::uint64_t seq = 0;      ///< 1 for the first write of the output, 0 if never written
 };
 
 }  // namespace ganglion

@@ -107,9 +107,7 @@ class SpscRing {
   }
 
   /// Items refused because the ring was full, since construction.
-  std::uint64_t dropped() const noexcept {
-    return dropped_.count.load(std::memory_order_relaxed);
-  }
+  std::uint64_t dropped() const noexcept { return dropped_.count.load(std::memory_order_relaxed); }
 
   /// Items accepted since construction.
   std::uint64_t pushed() const noexcept { return producer_.tail.load(std::memory_order_relaxed); }

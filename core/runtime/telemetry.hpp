@@ -29,10 +29,10 @@ const char* to_string(LogLevel level);
 struct LogRecord {
   static constexpr std::size_t kTextCapacity = 160;
 
-  std::int64_t time_ns = 0;                ///< release time of the tick that logged it
-  const char* component = nullptr;         ///< name of the component (owned by it)
+  std::int64_t time_ns = 0;         ///< release time of the tick that logged it
+  const char* component = nullptr;  ///< name of the component (owned by it)
   LogLevel level = LogLevel::info;
-  char text[kTextCapacity] = {};           ///< NUL-terminated, truncated if longer
+  char text[kTextCapacity] = {};  ///< NUL-terminated, truncated if longer
 };
 
 /// The per-group queue of log records.

@@ -32,7 +32,8 @@ std::vector<std::string> nearest_names(std::string_view word,
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < scored.size() && i < max_results; ++i) out.push_back(scored[i].second);
+  for (std::size_t i = 0; i < scored.size() && i < max_results; ++i)
+    out.push_back(scored[i].second);
   return out;
 }
 

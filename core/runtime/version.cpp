@@ -2,7 +2,11 @@
 
 namespace ganglion {
 
-std::uint32_t runtime_abi_version() { return kRuntimeAbiVersion; }
-const char* runtime_version() { return GANGLION_VERSION_STRING; }
+std::uint32_t runtime_abi_version() {
+  return kRuntimeAbiVersion;
+}
+const char* runtime_version() {
+  return GANGLION_VERSION_STRING;
+}
 
 }  // namespace ganglion

@@ -27,8 +27,9 @@ StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string what,
     : node_(node), file_(std::move(file)), what_(std::move(what)) {
   if (!node_.IsMap()) {
     fail(location(file_, node_), what_ + " must be a mapping (key: value), found " +
-                                     (node_.IsSequence() ? "a list" : node_.IsNull() ? "nothing"
-                                                                                     : "a scalar"));
+                                     (node_.IsSequence() ? "a list"
+                                      : node_.IsNull()   ? "nothing"
+                                                         : "a scalar"));
   }
   std::vector<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
@@ -43,14 +44,19 @@ StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string what,
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       fail(location(file_, it->first), "unknown key '" + key + "' in " + what_ +
-                                           did_you_mean(key, allowed) + "; expected one of: " + list);
+                                           did_you_mean(key, allowed) +
+                                           "; expected one of: " + list);
     }
   }
 }
 
-bool StrictMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool StrictMap::has(const std::string& key) const {
+  return static_cast<bool>(node_[key]);
+}
 
-YAML::Node StrictMap::get(const std::string& key) const { return node_[key]; }
+YAML::Node StrictMap::get(const std::string& key) const {
+  return node_[key];
+}
 
 YAML::Node StrictMap::required(const std::string& key) const {
   YAML::Node v = node_[key];
@@ -75,7 +81,8 @@ double StrictMap::real(const std::string& key) const {
   double x = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(x)) {
-    fail(location(file_, v), "'" + key + "' of " + what_ + " must be a number, found '" + text + "'");
+    fail(location(file_, v),
+         "'" + key + "' of " + what_ + " must be a number, found '" + text + "'");
   }
   return x;
 }
@@ -95,8 +102,9 @@ std::int64_t StrictMap::integer(const std::string& key) const {
 std::string scalar(const YAML::Node& node, const std::string& file, const std::string& what) {
   if (!node.IsScalar()) {
     fail(location(file, node), "expected " + what + ", found " +
-                                   (node.IsMap() ? "a mapping" : node.IsSequence() ? "a list"
-                                                                                   : "nothing"));
+                                   (node.IsMap()        ? "a mapping"
+                                    : node.IsSequence() ? "a list"
+                                                        : "nothing"));
   }
   return node.Scalar();
 }

@@ -59,7 +59,9 @@ class SpringDamper final : public ganglion::Component {
 };
 
 ganglion::PluginDescriptor describe() {
-  return {"my_controllers", "0.1.0", ganglion::kRuntimeAbiVersion,
+  return {"my_controllers",
+          "0.1.0",
+          ganglion::kRuntimeAbiVersion,
           {ganglion::component_type<SpringDamper>()}};
 }
 

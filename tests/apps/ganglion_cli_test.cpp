@@ -66,12 +66,14 @@ TEST_CASE("--help per command") {
 }
 
 TEST_CASE("check: ok with the schedule, or exit 1 with file:line:column") {
-  const Result ok = ganglion_cli({"check", kConfigs + "/good/composite.yaml", "--plugin-path", kPlugins});
+  const Result ok =
+      ganglion_cli({"check", kConfigs + "/good/composite.yaml", "--plugin-path", kPlugins});
   CHECK(ok.code == 0);
   CHECK(ok.out.find("ok: 7 components in 2 threads, 6 connections, 3 composites, 1 plugins") !=
         std::string::npos);
   CHECK(ok.out.find("thread control (1000 Hz): src chain.g1 chain.g2") != std::string::npos);
-  const Result bad = ganglion_cli({"check", kConfigs + "/bad/unknown_port.yaml", "--plugin-path", kPlugins});
+  const Result bad =
+      ganglion_cli({"check", kConfigs + "/bad/unknown_port.yaml", "--plugin-path", kPlugins});
   CHECK(bad.code == 1);
   CHECK(bad.err.find("bad/unknown_port.yaml:9:5: connection 'src.outt -> sink.in'") !=
         std::string::npos);
@@ -101,7 +103,8 @@ TEST_CASE("list prints ports and parameters of every type") {
 }
 
 TEST_CASE("graph prints DOT with composites as clusters and threads as colours") {
-  const Result r = ganglion_cli({"graph", kConfigs + "/good/composite.yaml", "--plugin-path", kPlugins});
+  const Result r =
+      ganglion_cli({"graph", kConfigs + "/good/composite.yaml", "--plugin-path", kPlugins});
   CHECK(r.code == 0);
   CHECK(r.out.rfind("digraph ganglion {", 0) == 0);
   CHECK(r.out.find("subgraph cluster_nested {") != std::string::npos);
@@ -121,7 +124,7 @@ TEST_CASE("a deterministic CLI run reproduces the in-process run bit for bit") {
   const std::string in_process = (dir / "ganglion_in_process.csv").string();
 
   const Result r = ganglion_cli({"run", config, "--deterministic", "--duration", "2", "--set",
-                        "pd.kd=[4]", "--record", "plant.state=" + via_cli});
+                                 "pd.kd=[4]", "--record", "plant.state=" + via_cli});
   CHECK(r.code == 0);
   CHECK(r.out.find("ran 2000 ticks") != std::string::npos);
 
@@ -146,8 +149,9 @@ TEST_CASE("a deterministic CLI run reproduces the in-process run bit for bit") {
 }
 
 TEST_CASE("a run that faults exits 1 and says the graph is in its safe state") {
-  const Result r = ganglion_cli({"run", GANGLION_CONFIG_DIR "/mass_spring.yaml", "--deterministic",
-                        "--duration", "1", "--set", "pd.kp=[1e9]", "--set", "pd.kd=[1e9]"});
+  const Result r =
+      ganglion_cli({"run", GANGLION_CONFIG_DIR "/mass_spring.yaml", "--deterministic", "--duration",
+                    "1", "--set", "pd.kp=[1e9]", "--set", "pd.kd=[1e9]"});
   // Gains of 1e9 on a 1 kg mass at 1 kHz diverge to inf: the plant refuses the effort.
   CHECK(r.code == 1);
   CHECK(r.err.find("run stopped: ") != std::string::npos);

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <vector>
-#include <cstring>
 
 #include "demo/mass_spring.hpp"
 #include "robotics/types/joint_state.hpp"
@@ -24,7 +24,8 @@ TEST_CASE("2% settling time and overshoot within 2% of the closed form") {
     const demo::MassSpringRun run = demo::run_mass_spring(c);
     const double ts = sys.settling_time(0.02);
     CHECK(std::abs(run.measured.settling_time - ts) / ts < 0.02);
-    CHECK(std::abs(run.measured.overshoot - sys.overshoot()) < 0.02 * std::fmax(sys.overshoot(), 0.05));
+    CHECK(std::abs(run.measured.overshoot - sys.overshoot()) <
+          0.02 * std::fmax(sys.overshoot(), 0.05));
   }
 }
 

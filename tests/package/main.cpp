@@ -39,8 +39,8 @@ int main() {
   ganglion::Graph g;
   g.add_group({.name = "control", .rate_hz = 1000});
   g.add("src", "consumer.source", std::make_unique<Source>(), "control").configure({});
-  auto& sink = static_cast<Sink&>(
-      g.add("sink", "consumer.sink", std::make_unique<Sink>(), "control"));
+  auto& sink =
+      static_cast<Sink&>(g.add("sink", "consumer.sink", std::make_unique<Sink>(), "control"));
   sink.configure({});
   g.connect("src.out", "sink.in");
   g.finalize();
@@ -48,7 +48,8 @@ int main() {
   exec.start();
   exec.run_for(10'000'000);
   exec.stop();
-  const bool ok = sink.last > 0.0089 && sink.last < 0.0091 && ganglion::runtime_abi_version() == ganglion::kRuntimeAbiVersion;
+  const bool ok = sink.last > 0.0089 && sink.last < 0.0091 &&
+                  ganglion::runtime_abi_version() == ganglion::kRuntimeAbiVersion;
   std::printf("consumer of ganglion %s: %s\n", ganglion::runtime_version(), ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
 }

@@ -94,8 +94,8 @@ TEST_CASE("bad --set overrides") {
   CHECK(error_of("good/composite.yaml", {"chian.g2.gain=3"}) ==
         "--set chian.g2.gain=3: override 'chian.g2.gain': no component 'chian.g2' (did you mean "
         "'chain.g2'?)");
-  CHECK(error_of("good/composite.yaml", {"chain.g2.gain=[1, 2"}).find(
-            "--set chain.g2.gain=[1, 2: value '[1, 2' is not valid YAML") == 0);
+  CHECK(error_of("good/composite.yaml", {"chain.g2.gain=[1, 2"})
+            .find("--set chain.g2.gain=[1, 2: value '[1, 2' is not valid YAML") == 0);
   CHECK(error_of("good/composite.yaml", {"chain.g2.gian=3"}) ==
         "--set chain.g2.gian=3: component 'chain.g2' (test.gain): unknown parameter 'gian' (did "
         "you mean 'gain'?); its parameters are: gain");
@@ -118,12 +118,10 @@ TEST_CASE("composites flatten into scoped names, nested two deep") {
   REQUIRE(spec.connections.size() == 6);
   std::vector<std::string> wires;
   for (const auto& c : spec.connections) wires.push_back(c.from + " -> " + c.to);
-  CHECK(wires == std::vector<std::string>{"chain.g1.out -> chain.g2.in",
-                                          "nested.inner.g1.out -> nested.inner.g2.in",
-                                          "nested.inner.g2.out -> nested.after.in",
-                                          "src.out -> chain.g1.in",
-                                          "chain.g2.out -> nested.inner.g1.in",
-                                          "nested.after.out -> sink.in"});
+  CHECK(wires == std::vector<std::string>{
+                     "chain.g1.out -> chain.g2.in", "nested.inner.g1.out -> nested.inner.g2.in",
+                     "nested.inner.g2.out -> nested.after.in", "src.out -> chain.g1.in",
+                     "chain.g2.out -> nested.inner.g1.in", "nested.after.out -> sink.in"});
   CHECK(spec.connections[4].options.policy == ConnectionPolicy::queue);
   CHECK(spec.connections[4].options.capacity == 16);
   // `set:` on the include overrides the file's value; the other copy keeps it.

@@ -171,7 +171,7 @@ TEST_CASE("a delay connection breaks the cycle") {
 
 TEST_CASE("an input without feedthrough breaks the cycle and imposes no order") {
   Fixture f;
-  f.add<Gain>("ctrl");   // added first, but must run after the plant
+  f.add<Gain>("ctrl");  // added first, but must run after the plant
   f.add<Integrator>("plant");
   f.g.connect("plant.out", "ctrl.in");
   f.g.connect("ctrl.out", "plant.in");

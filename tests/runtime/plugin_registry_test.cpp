@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "runtime/component_type.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/graph.hpp"
-#include "runtime/component_type.hpp"
 #include "runtime/plugin_registry.hpp"
 
 using namespace ganglion;
@@ -112,8 +112,7 @@ TEST_CASE("a throwing factory or configure names the component and type") {
   Graph g;
   g.add_group({.name = "control", .rate_hz = 100});
   CHECK_THROWS_WITH_AS(instantiate(g, r.type("test.throws"), "x", "control", Params()),
-                       "component 'x' (test.throws): factory failed: out of licences",
-                       ConfigError);
+                       "component 'x' (test.throws): factory failed: out of licences", ConfigError);
   CHECK_THROWS_WITH_AS(instantiate(g, r.type("test.bad_configure"), "y", "control", Params()),
                        "component 'y' (test.bad_configure): configure failed: no hardware on "
                        "/dev/ttyX",

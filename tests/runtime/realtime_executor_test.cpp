@@ -4,9 +4,9 @@
 // the generous side.
 #include <doctest/doctest.h>
 
-#include <csignal>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstring>
 #include <thread>
 
@@ -97,8 +97,12 @@ class StampedChecker final : public Component {
   }
 };
 
-int refuse(pthread_t, int) { return EPERM; }
-int refuse_lock() { return ENOMEM; }
+int refuse(pthread_t, int) {
+  return EPERM;
+}
+int refuse_lock() {
+  return ENOMEM;
+}
 
 }  // namespace
 
@@ -135,7 +139,9 @@ TEST_CASE("start, run, stop, restart; components deactivated in reverse order") 
 
 namespace {
 RealtimeExecutor* g_exec = nullptr;
-extern "C" void stop_on_signal(int) { g_exec->request_stop(); }
+extern "C" void stop_on_signal(int) {
+  g_exec->request_stop();
+}
 }  // namespace
 
 TEST_CASE("a signal handler's request_stop ends the run; stop() deactivates everything") {
@@ -184,8 +190,8 @@ TEST_CASE("catch_up runs missed releases back to back, bounded") {
   s.sleep = 4000us;
   s.every = 50;
   g.finalize();
-  RealtimeExecutor exec(g, {.overrun = OverrunPolicy::catch_up, .max_catch_up = 100,
-                            .lock_memory = false});
+  RealtimeExecutor exec(
+      g, {.overrun = OverrunPolicy::catch_up, .max_catch_up = 100, .lock_memory = false});
   exec.start();
   std::this_thread::sleep_for(120ms);
   exec.stop();
@@ -261,9 +267,11 @@ TEST_CASE("refused SCHED_FIFO, affinity and mlockall: the run goes on with one w
   std::this_thread::sleep_for(30ms);
   exec.stop();
   REQUIRE(exec.warnings().size() == 3);
-  CHECK(exec.warnings()[0].rfind("memory not locked: mlockall failed (Cannot allocate memory)", 0) == 0);
-  CHECK(exec.warnings()[1] == "thread 'control': SCHED_FIFO priority 50 not granted (Operation not "
-                              "permitted); running with normal scheduling, latency will suffer");
+  CHECK(exec.warnings()[0].rfind("memory not locked: mlockall failed (Cannot allocate memory)",
+                                 0) == 0);
+  CHECK(exec.warnings()[1] ==
+        "thread 'control': SCHED_FIFO priority 50 not granted (Operation not "
+        "permitted); running with normal scheduling, latency will suffer");
   CHECK(exec.warnings()[2] == "thread 'control': not pinned to CPU 0 (Operation not permitted)");
   CHECK(exec.statistics()[0]->ticks.load() >= 5);
 }

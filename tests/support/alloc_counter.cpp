@@ -10,7 +10,7 @@
 
 namespace {
 
-thread_local int t_guard_depth = 0;          // > 0 while an AllocationGuard is alive
+thread_local int t_guard_depth = 0;            // > 0 while an AllocationGuard is alive
 thread_local std::uint64_t t_allocations = 0;  // allocations seen while guarded
 
 inline void note_allocation() {
@@ -22,16 +22,28 @@ inline void note_allocation() {
 namespace ganglion::test {
 
 #if defined(GANGLION_SANITIZER_BUILD)
-bool allocation_counting_available() { return false; }
+bool allocation_counting_available() {
+  return false;
+}
 #else
-bool allocation_counting_available() { return true; }
+bool allocation_counting_available() {
+  return true;
+}
 #endif
 
-std::uint64_t thread_allocations() { return t_allocations; }
+std::uint64_t thread_allocations() {
+  return t_allocations;
+}
 
-AllocationGuard::AllocationGuard() : start_(t_allocations) { ++t_guard_depth; }
-AllocationGuard::~AllocationGuard() { --t_guard_depth; }
-std::uint64_t AllocationGuard::count() const { return t_allocations - start_; }
+AllocationGuard::AllocationGuard() : start_(t_allocations) {
+  ++t_guard_depth;
+}
+AllocationGuard::~AllocationGuard() {
+  --t_guard_depth;
+}
+std::uint64_t AllocationGuard::count() const {
+  return t_allocations - start_;
+}
 
 }  // namespace ganglion::test
 
@@ -68,7 +80,9 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   *out = p;
   return 0;
 }
-void free(void* p) { __libc_free(p); }
+void free(void* p) {
+  __libc_free(p);
+}
 }
 
 // ---- C++ allocation functions: all routed through the counted malloc -----
@@ -87,25 +101,47 @@ void* counted_new_aligned(std::size_t size, std::align_val_t al) {
 }
 }  // namespace
 
-void* operator new(std::size_t size) { return counted_new(size); }
-void* operator new[](std::size_t size) { return counted_new(size); }
+void* operator new(std::size_t size) {
+  return counted_new(size);
+}
+void* operator new[](std::size_t size) {
+  return counted_new(size);
+}
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
   return std::malloc(size == 0 ? 1 : size);
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
   return std::malloc(size == 0 ? 1 : size);
 }
-void* operator new(std::size_t size, std::align_val_t al) { return counted_new_aligned(size, al); }
+void* operator new(std::size_t size, std::align_val_t al) {
+  return counted_new_aligned(size, al);
+}
 void* operator new[](std::size_t size, std::align_val_t al) {
   return counted_new_aligned(size, al);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
 
 #endif  // !GANGLION_SANITIZER_BUILD

@@ -9,7 +9,7 @@ namespace ganglion::test {
 
 /// Options parsed from argv by the shared doctest main.
 struct Options {
-  std::uint64_t count = 0;  ///< 0: each test uses its own default count
+  std::uint64_t count = 0;        ///< 0: each test uses its own default count
   std::uint64_t seed = 20261214;  ///< base seed for every seeded generator
 };
 

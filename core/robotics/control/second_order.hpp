@@ -22,7 +22,9 @@ inline double damping_for_ratio(double zeta, double k, double m) {
 }
 
 /// Critical damping 2 sqrt(k m), N*s/m.
-inline double critical_damping(double k, double m) { return damping_for_ratio(1.0, k, m); }
+inline double critical_damping(double k, double m) {
+  return damping_for_ratio(1.0, k, m);
+}
 
 /// A mass-spring-damper m x'' + d x' + k x = k r.
 struct SecondOrderSystem {
@@ -98,8 +100,8 @@ struct StepMetrics {
 
 /// Measures overshoot and settling time of samples (t[i], x[i]), i < n, of
 /// a step from x0 to target; band is a fraction of the step size.
-inline StepMetrics measure_step_response(const double* t, const double* x, std::size_t n,
-                                         double x0, double target, double band) {
+inline StepMetrics measure_step_response(const double* t, const double* x, std::size_t n, double x0,
+                                         double target, double band) {
   StepMetrics m;
   const double scale = x0 - target;  // e = (x - target) / scale starts at 1, as step_error
   double peak = 0.0;

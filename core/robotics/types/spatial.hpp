@@ -14,7 +14,8 @@ struct Pose {
   static constexpr const char* kTypeName = "Pose";
 
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< origin (3), m
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< unit quaternion (w, x, y, z)
+  Eigen::Quaterniond orientation =
+      Eigen::Quaterniond::Identity();  ///< unit quaternion (w, x, y, z)
 
   /// Fields in a fixed order, for recorders and bridges (quaternion as x, y, z, w).
   template <class F>

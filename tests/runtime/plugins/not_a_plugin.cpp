@@ -1,2 +1,4 @@
 // A shared library without the ganglion_plugin entry point.
-extern "C" int not_a_plugin_answer() { return 42; }
+extern "C" int not_a_plugin_answer() {
+  return 42;
+}

@@ -68,15 +68,20 @@ class BadConfigure final : public Component {
   static std::vector<ParamSpec> param_specs() { return {}; }
 
  protected:
-  void on_configure(const Params&) override { throw std::runtime_error("no hardware on /dev/ttyX"); }
+  void on_configure(const Params&) override {
+    throw std::runtime_error("no hardware on /dev/ttyX");
+  }
   UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
 };
 
 PluginDescriptor describe() {
-  ComponentType throws{nullptr, "test.throws", "factory throws", {}, []() -> std::unique_ptr<Component> {
-                         throw std::runtime_error("out of licences");
-                       }};
-  return {"ganglion_test_plugin", "0.0.1", kRuntimeAbiVersion,
+  ComponentType throws{
+      nullptr, "test.throws", "factory throws", {}, []() -> std::unique_ptr<Component> {
+        throw std::runtime_error("out of licences");
+      }};
+  return {"ganglion_test_plugin",
+          "0.0.1",
+          kRuntimeAbiVersion,
           {component_type<Gain>(), component_type<Counter>(), component_type<Sink>(),
            component_type<BadConfigure>(), throws}};
 }
