@@ -1,1 +1,6 @@
 # Robotics test suites: one subdirectory per area of core/robotics.
+# GANGLION_MODELS_DIR lets the suites load the shipped configs/models.
+set(GANGLION_MODELS_DIR "${PROJECT_SOURCE_DIR}/configs/models")
+add_subdirectory(math)
+add_subdirectory(model)
+add_subdirectory(kinematics)

@@ -1,0 +1,4 @@
+# Forward kinematics, Jacobians, inverse kinematics.
+target_sources(ganglion_robotics PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/forward_kinematics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/jacobian.cpp)

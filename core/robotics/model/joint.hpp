@@ -1,0 +1,55 @@
+#pragma once
+/// @file joint.hpp
+/// One actuated joint of a kinematic tree: its type, axis, limits and drive.
+
+#include <limits>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace ganglion {
+
+/// Joint types with one degree of freedom. Fixed joints are not joints of the
+/// Model: loaders merge the child link into its parent body and keep it as a Frame.
+enum class JointType {
+  kRevolute,   ///< rotation about the axis, q in rad
+  kPrismatic,  ///< translation along the axis, q in m
+};
+
+/// Limits of one joint; infinity where the source gives none.
+/// Units: rad, rad/s, rad/s^2, rad/s^3, N*m for revolute; m, m/s, m/s^2, m/s^3, N for prismatic.
+struct JointLimits {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double position_min = -kInf;  ///< lower position limit
+  double position_max = kInf;   ///< upper position limit
+  double velocity = kInf;       ///< |qdot| bound
+  double acceleration = kInf;   ///< |qddot| bound
+  double jerk = kInf;           ///< |qdddot| bound
+  double effort = kInf;         ///< |tau| bound at the joint (after the gear)
+};
+
+/// Drive-train parameters of one joint, for dynamics (seed 004 Newton-Euler
+/// with motors: tau includes k_r^2 I_m qddot, F_v qdot and F_s sign(qdot)).
+struct JointDrive {
+  double rotor_inertia = 0.0;     ///< motor rotor inertia about its axis, kg*m^2 (motor side)
+  double gear_ratio = 1.0;        ///< k_r = motor speed / joint speed, dimensionless
+  double viscous_friction = 0.0;  ///< F_v, N*m*s/rad or N*s/m (joint side)
+  double coulomb_friction = 0.0;  ///< F_s, N*m or N (joint side)
+};
+
+/// One joint of the tree. It moves body `index` (same index as the joint)
+/// relative to body `parent` (-1: the base). The pose of the body in its
+/// parent's frame is placement * motion(q): the joint frame is fixed to the
+/// parent and the body frame coincides with the joint frame at q = 0.
+struct Joint {
+  std::string name;                                           ///< unique joint name
+  JointType type = JointType::kRevolute;                      ///< revolute or prismatic
+  int parent = -1;                                            ///< parent body index, -1 for the base
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< joint frame in the parent body frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            ///< unit axis in the joint frame (3)
+  JointLimits limits;                                         ///< position, velocity, ... bounds
+  JointDrive drive;                                           ///< rotor, gear and friction
+};
+
+}  // namespace ganglion
