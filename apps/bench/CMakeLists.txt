@@ -14,3 +14,14 @@ function(ganglion_add_benchmark)
   target_link_libraries(${B_NAME} PRIVATE ganglion_bench_support ${B_LIBS})
   ganglion_strict_warnings(${B_NAME})
 endfunction()
+
+# Kinematics: ganglion vs Orocos KDL (a benchmark peer only; never linked by the library).
+find_package(orocos_kdl REQUIRED)
+ganglion_add_benchmark(NAME kinematics_bench
+  SOURCES kinematics_bench.cpp
+  LIBS ganglion::robotics ${orocos_kdl_LIBRARIES})
+target_include_directories(kinematics_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+# The KDL Panda chain is shared with the oracle tests, so both use the same model.
+target_include_directories(kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/robotics/kinematics)
+target_compile_definitions(kinematics_bench PRIVATE
+  GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "robotics/math/sincos.hpp"
+
 namespace ganglion {
 
 namespace {
@@ -10,62 +12,89 @@ namespace {
 // out = M * Motion(q) for one joint, where M = T_0p * X_i is the joint frame in
 // the base. Axis-aligned revolute joints rotate two columns of M in place of a
 // full 3x3 product (M Rz(q) = [c m0 + s m1, -s m0 + c m1, m2]).
-void apply_joint_motion(const Joint& joint, AxisKind kind, double q, const Eigen::Isometry3d& M,
-                        Eigen::Isometry3d& out) {
-  out.translation() = M.translation();
+// out = Parent * X * Motion(q) for one joint: Parent = (Rp, pp) the parent
+// body's pose, X = (Rx, px) the placement. Written on 3x3 blocks: Eigen's
+// Isometry3d * Isometry3d multiplies the full 4x4 matrices. Axis-aligned
+// revolute joints rotate two columns of M = Rp Rx instead of a 3x3 product
+// (M Rz(q) = [c m0 + s m1, c m1 - s m0, m2]). Also returns the joint axis in base axes.
+inline void joint_pose(const Joint& joint, AxisKind kind, const PlacementShape& shape, double q, double s,
+                double c, const Eigen::Matrix3d& Rp, const Eigen::Vector3d& pp, Eigen::Isometry3d& out,
+                Eigen::Vector3d& axis) {
+  Eigen::Matrix3d M;  // Rp * Rx: the joint frame's axes in the base
+  if (shape.signed_permutation) {
+    for (int j = 0; j < 3; ++j) M.col(j) = shape.sign[j] * Rp.col(shape.index[j]);
+  } else {
+    M.noalias() = Rp.lazyProduct(joint.placement.linear());
+  }
+  out.translation().noalias() = Rp * joint.placement.translation();
+  out.translation() += pp;
+  switch (kind) {
+    case AxisKind::kX: axis = M.col(0); break;
+    case AxisKind::kY: axis = M.col(1); break;
+    case AxisKind::kZ: axis = M.col(2); break;
+    default: axis.noalias() = M * joint.axis; break;  // AxisKind::kGeneral
+  }
   if (joint.type == JointType::kPrismatic) {
-    out.linear() = M.linear();
-    out.translation().noalias() += q * (M.linear() * joint.axis);
+    out.linear() = M;
+    out.translation() += q * axis;
     return;
   }
-  const double s = std::sin(q);
-  const double c = std::cos(q);
-  const auto m0 = M.linear().col(0);
-  const auto m1 = M.linear().col(1);
-  const auto m2 = M.linear().col(2);
+  auto R = out.linear();
   switch (kind) {
     case AxisKind::kZ:
-      out.linear().col(0) = c * m0 + s * m1;
-      out.linear().col(1) = c * m1 - s * m0;
-      out.linear().col(2) = m2;
+      R.col(0) = c * M.col(0) + s * M.col(1);
+      R.col(1) = c * M.col(1) - s * M.col(0);
+      R.col(2) = M.col(2);
       break;
     case AxisKind::kX:
-      out.linear().col(0) = m0;
-      out.linear().col(1) = c * m1 + s * m2;
-      out.linear().col(2) = c * m2 - s * m1;
+      R.col(0) = M.col(0);
+      R.col(1) = c * M.col(1) + s * M.col(2);
+      R.col(2) = c * M.col(2) - s * M.col(1);
       break;
     case AxisKind::kY:
-      out.linear().col(0) = c * m0 - s * m2;
-      out.linear().col(1) = m1;
-      out.linear().col(2) = c * m2 + s * m0;
+      R.col(0) = c * M.col(0) - s * M.col(2);
+      R.col(1) = M.col(1);
+      R.col(2) = c * M.col(2) + s * M.col(0);
       break;
-    case AxisKind::kGeneral:
-      out.linear().noalias() = M.linear() * Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
+    default:  // AxisKind::kGeneral
+      R.noalias() = M * Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
       break;
   }
 }
 
 void body_sweep(const Model& model, Data& data, const JointVector& q, int last_body) {
   assert(q.size() == model.nq() && "forward_kinematics: q has the wrong size");
+  // All sines and cosines first: independent of each other, so the CPU
+  // overlaps their latencies instead of waiting for each inside the sweep.
+  double sines[kMaxJoints];
+  double cosines[kMaxJoints];
+  for (int i = 0; i <= last_body; ++i) sincos(q[i], sines[i], cosines[i]);
   for (int i = 0; i <= last_body; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const Joint& joint = model.joints[ui];
-    Eigen::Isometry3d M;  // joint frame i in the base
-    if (joint.parent < 0) {
-      M = joint.placement;
-    } else {
-      M = data.body_pose[static_cast<std::size_t>(joint.parent)] * joint.placement;
-    }
-    apply_joint_motion(joint, model.axis_kind[ui], q[i], M, data.body_pose[ui]);
-    data.axis_world.col(i).noalias() = M.linear() * joint.axis;
+    static const Eigen::Isometry3d kIdentity = Eigen::Isometry3d::Identity();
+    const Eigen::Isometry3d& P =
+        joint.parent < 0 ? kIdentity : data.body_pose[static_cast<std::size_t>(joint.parent)];
+    Eigen::Vector3d axis;
+    joint_pose(joint, model.axis_kind[ui], model.placement_shape[ui], q[i], sines[i], cosines[i],
+               P.linear(), P.translation(), data.body_pose[ui], axis);
+    data.axis_world.col(i) = axis;
   }
 }
 
 void frame_update(const Model& model, Data& data, int k) {
   const auto uk = static_cast<std::size_t>(k);
   const Frame& f = model.frames[uk];
-  data.frame_pose[uk] =
-      f.body < 0 ? f.placement : data.body_pose[static_cast<std::size_t>(f.body)] * f.placement;
+  if (f.body < 0) {
+    data.frame_pose[uk] = f.placement;
+    return;
+  }
+  const Eigen::Isometry3d& B = data.body_pose[static_cast<std::size_t>(f.body)];
+  if (model.frame_is_body[uk] != 0) {
+    data.frame_pose[uk].linear() = B.linear();
+    data.frame_pose[uk].translation() = B.translation();
+  }
+  else compose(B, f.placement, data.frame_pose[uk]);
 }
 
 }  // namespace

@@ -12,9 +12,8 @@ const Jacobian& frame_point_jacobian(const Model& model, Data& data, int frame,
   const Frame& f = model.frames[static_cast<std::size_t>(frame)];
   data.J.setZero(6, model.nq());
   // Pose of the frame from its body's pose (not data.frame_pose, which may be stale).
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (f.body >= 0) T = data.body_pose[static_cast<std::size_t>(f.body)] * f.placement;
-  else T = f.placement;
+  Eigen::Isometry3d T = f.placement;
+  if (f.body >= 0) compose(data.body_pose[static_cast<std::size_t>(f.body)], f.placement, T);
   const Eigen::Vector3d p = T * point;  // the point in base coordinates (3), m
 
   // Walk from the frame's body to the root: exactly the joints that move it.

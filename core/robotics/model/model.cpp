@@ -12,6 +12,36 @@ AxisKind classify_axis(const Eigen::Vector3d& a) {
   if (a == Eigen::Vector3d::UnitZ()) return AxisKind::kZ;
   return AxisKind::kGeneral;
 }
+// Snaps rounding noise (cos(pi/2) = 6e-17) so axis-aligned placements are exact.
+void snap_rotation(Eigen::Isometry3d& T) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      double& x = T.linear()(r, c);
+      if (std::abs(x) < 1e-15) x = 0.0;
+      else if (std::abs(x - 1.0) < 1e-15) x = 1.0;
+      else if (std::abs(x + 1.0) < 1e-15) x = -1.0;
+    }
+  }
+}
+
+PlacementShape classify_placement(const Eigen::Isometry3d& T) {
+  PlacementShape shape;
+  shape.signed_permutation = true;
+  for (int c = 0; c < 3; ++c) {
+    int nonzero = 0;
+    for (int r = 0; r < 3; ++r) {
+      const double x = T.linear()(r, c);
+      if (x == 0.0) continue;
+      ++nonzero;
+      if (x != 1.0 && x != -1.0) shape.signed_permutation = false;
+      shape.index[c] = r;
+      shape.sign[c] = x;
+    }
+    if (nonzero != 1) shape.signed_permutation = false;
+  }
+  return shape;
+}
+
 }  // namespace
 
 int Model::add_joint(Joint joint, const Inertia& inertia, const std::string& body_frame_name) {
@@ -41,7 +71,9 @@ int Model::add_joint(Joint joint, const Inertia& inertia, const std::string& bod
     throw std::invalid_argument(who + ": position_min " + std::to_string(joint.limits.position_min) +
                                 " > position_max " + std::to_string(joint.limits.position_max));
   }
+  snap_rotation(joint.placement);
   axis_kind.push_back(classify_axis(joint.axis));
+  placement_shape.push_back(classify_placement(joint.placement));
   joints.push_back(std::move(joint));
   inertias.push_back(inertia);
   const int index = nq() - 1;
@@ -58,6 +90,7 @@ int Model::add_frame(Frame frame) {
   if (find_frame(frame.name) >= 0) {
     throw std::invalid_argument("model '" + name + "': duplicate frame name '" + frame.name + "'");
   }
+  frame_is_body.push_back(frame.body >= 0 && frame.placement.matrix().isIdentity(0.0) ? 1 : 0);
   frames.push_back(std::move(frame));
   return nframes() - 1;
 }

@@ -35,6 +35,15 @@ struct Frame {
 /// Rodrigues formula for the common axis-aligned case. Derived, not a parameter.
 enum class AxisKind { kX, kY, kZ, kGeneral };
 
+/// Shape of a joint placement's rotation, derived by add_joint: when every
+/// column is a signed unit vector (identity, the +-pi/2 twists of DH tables),
+/// FK multiplies by it with column copies instead of a 3x3 product.
+struct PlacementShape {
+  bool signed_permutation = false;  ///< column j of the rotation is sign[j] * e_{index[j]}
+  int index[3] = {0, 1, 2};         ///< source axis of each column
+  double sign[3] = {1.0, 1.0, 1.0}; ///< +-1
+};
+
 /// Robot model. Treat as immutable once built: algorithms take it by const
 /// reference, and a Data made from it stays valid only while it is unchanged.
 struct Model {
@@ -43,6 +52,8 @@ struct Model {
   std::vector<Inertia> inertias;    ///< body inertia of body i in body frame i (nq entries)
   std::vector<Frame> frames;        ///< named frames; every body has one named after its link
   std::vector<AxisKind> axis_kind;  ///< derived from joints[i].axis by add_joint (nq entries)
+  std::vector<PlacementShape> placement_shape;  ///< derived from joints[i].placement (nq entries)
+  std::vector<unsigned char> frame_is_body;  ///< derived: 1 if frame k has identity placement on a body (nframes)
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< gravity in the base frame (3), m/s^2
 
   /// Number of joints = generalized coordinates = velocities.
@@ -54,6 +65,8 @@ struct Model {
   /// and a frame `body_frame_name` on that body at its origin. Returns the
   /// joint/body index. Throws std::invalid_argument on a bad parent, a
   /// non-unit axis, a duplicate name or more than kMaxJoints joints.
+  /// Rotation entries within 1e-15 of 0 or +-1 (the rounding of cos(pi/2))
+  /// are snapped to them.
   int add_joint(Joint joint, const Inertia& inertia, const std::string& body_frame_name);
 
   /// Appends a frame; returns its index. Throws on a bad body or a duplicate name.

@@ -6,3 +6,7 @@ ganglion_add_test(NAME robotics_math_lie_test
   SOURCES lie_test.cpp
   LIBS ganglion::robotics
   LABELS robotics)
+ganglion_add_test(NAME robotics_math_sincos_test
+  SOURCES sincos_test.cpp
+  LIBS ganglion::robotics
+  LABELS robotics)
