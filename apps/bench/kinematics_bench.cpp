@@ -143,7 +143,8 @@ void jdot_qdot_ganglion(benchmark::State& state) {
   ganglion::Data d(f.model);
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ganglion::frame_jdot_qdot(f.model, d, f.q[k], f.qdot[k], f.flange).data());
+    benchmark::DoNotOptimize(
+        ganglion::frame_jdot_qdot(f.model, d, f.q[k], f.qdot[k], f.flange).data());
     k = (k + 1) % kConfigs;
   }
 }
@@ -170,7 +171,8 @@ void dls_ik_step_ganglion(benchmark::State& state) {
   ganglion::IkOptions opts;
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ganglion::ik_step(f.model, d, f.q[k], f.flange, f.target[k], opts).data());
+    benchmark::DoNotOptimize(
+        ganglion::ik_step(f.model, d, f.q[k], f.flange, f.target[k], opts).data());
     k = (k + 1) % kConfigs;
   }
 }

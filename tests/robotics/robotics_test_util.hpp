@@ -18,7 +18,9 @@ inline std::string model_path(const std::string& relative) {
 }
 
 /// A generator seeded from --seed and a per-test salt, so tests are independent.
-inline std::mt19937_64 rng(std::uint64_t salt) { return std::mt19937_64(options().seed ^ (salt * 0x9E3779B97F4A7C15ull)); }
+inline std::mt19937_64 rng(std::uint64_t salt) {
+  return std::mt19937_64(options().seed ^ (salt * 0x9E3779B97F4A7C15ull));
+}
 
 /// Uniform random q within the position limits, shrunk by `margin` (rad or m)
 /// on each side; unbounded joints use [-pi, pi].

@@ -17,9 +17,9 @@ namespace {
 // Isometry3d * Isometry3d multiplies the full 4x4 matrices. Axis-aligned
 // revolute joints rotate two columns of M = Rp Rx instead of a 3x3 product
 // (M Rz(q) = [c m0 + s m1, c m1 - s m0, m2]). Also returns the joint axis in base axes.
-inline void joint_pose(const Joint& joint, AxisKind kind, const PlacementShape& shape, double q, double s,
-                double c, const Eigen::Matrix3d& Rp, const Eigen::Vector3d& pp, Eigen::Isometry3d& out,
-                Eigen::Vector3d& axis) {
+inline void joint_pose(const Joint& joint, AxisKind kind, const PlacementShape& shape, double q,
+                       double s, double c, const Eigen::Matrix3d& Rp, const Eigen::Vector3d& pp,
+                       Eigen::Isometry3d& out, Eigen::Vector3d& axis) {
   Eigen::Matrix3d M;  // Rp * Rx: the joint frame's axes in the base
   if (shape.signed_permutation) {
     for (int j = 0; j < 3; ++j) M.col(j) = shape.sign[j] * Rp.col(shape.index[j]);
@@ -29,10 +29,18 @@ inline void joint_pose(const Joint& joint, AxisKind kind, const PlacementShape& 
   out.translation().noalias() = Rp * joint.placement.translation();
   out.translation() += pp;
   switch (kind) {
-    case AxisKind::kX: axis = M.col(0); break;
-    case AxisKind::kY: axis = M.col(1); break;
-    case AxisKind::kZ: axis = M.col(2); break;
-    default: axis.noalias() = M * joint.axis; break;  // AxisKind::kGeneral
+    case AxisKind::kX:
+      axis = M.col(0);
+      break;
+    case AxisKind::kY:
+      axis = M.col(1);
+      break;
+    case AxisKind::kZ:
+      axis = M.col(2);
+      break;
+    default:
+      axis.noalias() = M * joint.axis;
+      break;  // AxisKind::kGeneral
   }
   if (joint.type == JointType::kPrismatic) {
     out.linear() = M;
@@ -93,8 +101,8 @@ void frame_update(const Model& model, Data& data, int k) {
   if (model.frame_is_body[uk] != 0) {
     data.frame_pose[uk].linear() = B.linear();
     data.frame_pose[uk].translation() = B.translation();
-  }
-  else compose(B, f.placement, data.frame_pose[uk]);
+  } else
+    compose(B, f.placement, data.frame_pose[uk]);
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ const Eigen::Isometry3d& frame_forward_kinematics(const Model& model, Data& data
 
 /// out = a * b for rigid transforms, on the 3x3 and 3x1 blocks (Eigen's
 /// Isometry3d product multiplies full 4x4 matrices). out must not alias a or b.
-inline void compose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, Eigen::Isometry3d& out) {
+inline void compose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                    Eigen::Isometry3d& out) {
   out.linear().noalias() = a.linear() * b.linear();
   out.translation().noalias() = a.linear() * b.translation();
   out.translation() += a.translation();

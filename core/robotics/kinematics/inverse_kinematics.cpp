@@ -92,13 +92,15 @@ void differential_step(const Model& model, Data& data, const JointVector& q, int
 
 }  // namespace
 
-Eigen::Matrix<double, 6, 1> ik_error(const Model& model, Data& data, const JointVector& q, int frame,
-                                     const Eigen::Isometry3d& target, IkTask task) {
+Eigen::Matrix<double, 6, 1> ik_error(const Model& model, Data& data, const JointVector& q,
+                                     int frame, const Eigen::Isometry3d& target, IkTask task) {
   const Eigen::Isometry3d& T = frame_forward_kinematics(model, data, q, frame);
   Eigen::Matrix<double, 6, 1> e;
   e.head<3>() = target.translation() - T.translation();
-  if (task == IkTask::kPose) e.tail<3>() = orientation_error(target.linear(), T.linear());
-  else e.tail<3>().setZero();
+  if (task == IkTask::kPose)
+    e.tail<3>() = orientation_error(target.linear(), T.linear());
+  else
+    e.tail<3>().setZero();
   return e;
 }
 

@@ -55,34 +55,34 @@ enum class IkStatus {
 struct IkOptions {
   IkMethod method = IkMethod::kDampedLeastSquares;  ///< differential-IK law
   IkTask task = IkTask::kPose;                      ///< pose or position only
-  double damping = 0.05;           ///< lambda_max of the damped step, m (or rad)
+  double damping = 0.05;                            ///< lambda_max of the damped step, m (or rad)
   double manipulability_threshold = 1e-3;  ///< w0: damping starts below this manipulability
-  double max_step = 0.5;           ///< bound on |dq|_inf per step, rad or m
-  double nullspace_gain = 0.0;     ///< k0 of the rest-posture task, 1/iteration; 0: off
-  JointVector rest;                ///< rest posture (nq), rad or m; empty: the model's neutral()
+  double max_step = 0.5;                   ///< bound on |dq|_inf per step, rad or m
+  double nullspace_gain = 0.0;             ///< k0 of the rest-posture task, 1/iteration; 0: off
+  JointVector rest;  ///< rest posture (nq), rad or m; empty: the model's neutral()
   // Solver only:
-  int max_iterations = 50;         ///< iterations per attempt
-  int max_restarts = 50;           ///< extra attempts from random q within limits
+  int max_iterations = 50;              ///< iterations per attempt
+  int max_restarts = 50;                ///< extra attempts from random q within limits
   double position_tolerance = 1e-6;     ///< |p_d - p|, m
   double orientation_tolerance = 1e-6;  ///< |orientation error|, rad
-  bool respect_limits = true;      ///< clamp q to [position_min, position_max] after each step
-  std::uint64_t seed = 1;          ///< seed of the restart generator (deterministic results)
+  bool respect_limits = true;           ///< clamp q to [position_min, position_max] after each step
+  std::uint64_t seed = 1;               ///< seed of the restart generator (deterministic results)
 };
 
 /// What solve_ik did.
 struct IkResult {
   IkStatus status = IkStatus::kMaxIterations;  ///< why it stopped
-  bool converged = false;          ///< status == kConverged
-  int iterations = 0;              ///< steps taken, all attempts together
-  int restarts = 0;                ///< attempts after the first
-  double position_error = 0.0;     ///< final |p_d - p|, m
+  bool converged = false;                      ///< status == kConverged
+  int iterations = 0;                          ///< steps taken, all attempts together
+  int restarts = 0;                            ///< attempts after the first
+  double position_error = 0.0;                 ///< final |p_d - p|, m
   double orientation_error = 0.0;  ///< final orientation error angle, rad (0 for kPosition)
 };
 
 /// Task error of frame `frame` at q w.r.t. `target` (6: m; rad, base axes),
 /// running frame_forward_kinematics(q). For kPosition the angular part is 0.
-Eigen::Matrix<double, 6, 1> ik_error(const Model& model, Data& data, const JointVector& q, int frame,
-                                     const Eigen::Isometry3d& target, IkTask task);
+Eigen::Matrix<double, 6, 1> ik_error(const Model& model, Data& data, const JointVector& q,
+                                     int frame, const Eigen::Isometry3d& target, IkTask task);
 
 /// One differential-IK step at q towards `target` for frame `frame`: writes
 /// data.ik_dq (nq, rad or m) and returns it. q + dq is the next iterate; in a

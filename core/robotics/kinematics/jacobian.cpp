@@ -37,7 +37,8 @@ const Jacobian& frame_point_jacobian(const Model& model, Data& data, int frame,
   return data.J;
 }
 
-const Jacobian& frame_jacobian(const Model& model, Data& data, int frame, ReferenceFrame reference) {
+const Jacobian& frame_jacobian(const Model& model, Data& data, int frame,
+                               ReferenceFrame reference) {
   return frame_point_jacobian(model, data, frame, Eigen::Vector3d::Zero(), reference);
 }
 

@@ -49,7 +49,8 @@ const Eigen::Matrix<double, 6, 1>& frame_jdot_qdot(const Model& model, Data& dat
   }
   const Eigen::Vector3d w = data.body_omega.col(last);
   const Eigen::Vector3d wd = data.body_alpha.col(last);
-  const Eigen::Vector3d r = T.translation() - data.body_pose[static_cast<std::size_t>(last)].translation();
+  const Eigen::Vector3d r =
+      T.translation() - data.body_pose[static_cast<std::size_t>(last)].translation();
   const Eigen::Vector3d wxr = w.cross(r);
   data.twist.head<3>() = data.body_velocity.col(last) + wxr;
   data.twist.tail<3>() = w;

@@ -72,7 +72,8 @@ Vector6d se3_log(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d w = so3_log(T.linear());
   const double t2 = w.squaredNorm();
   const double t = std::sqrt(t2);
-  // V^-1 = I - 1/2 [w]x + k [w]x^2, k = (1 - t sin t / (2 (1 - cos t))) / t^2 (Modern Robotics 3.92).
+  // V^-1 = I - 1/2 [w]x + k [w]x^2, k = (1 - t sin t / (2 (1 - cos t))) / t^2 (Modern
+  // Robotics 3.92).
   double k = 0.0;
   if (t < 1e-4) {
     k = 1.0 / 12.0 + t2 / 720.0;

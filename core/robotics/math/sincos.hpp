@@ -7,7 +7,8 @@
 ///  1. Cody-Waite reduction: n = round(x 2/pi), r = x - n (pi/2)_hi - n (pi/2)_lo,
 ///     with (pi/2)_hi holding 31 significant bits so n (pi/2)_hi is exact for |n| < 2^22;
 ///     r lies in [-pi/4, pi/4].
-///  2. Taylor polynomials on [-pi/4, pi/4], evaluated by Estrin's scheme: sin to x^17, cos to x^18; the first
+///  2. Taylor polynomials on [-pi/4, pi/4], evaluated by Estrin's scheme: sin to x^17, cos to x^18;
+///  the first
 ///     omitted terms are below (pi/4)^19/19! ~ 1.3e-19 and (pi/4)^20/20! ~ 5e-21.
 ///  3. Quadrant n mod 4 rotates (sin r, cos r).
 /// Accurate to a few ulp for |x| < 1e5 rad; beyond that it falls back to libm.

@@ -23,7 +23,8 @@ class Loader {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const {
     std::string where = origin_;
     if (node.IsDefined() && node.Mark().line >= 0) {
-      where += ":" + std::to_string(node.Mark().line + 1) + ":" + std::to_string(node.Mark().column + 1);
+      where +=
+          ":" + std::to_string(node.Mark().line + 1) + ":" + std::to_string(node.Mark().column + 1);
     }
     throw std::runtime_error(where + ": " + what);
   }
@@ -39,10 +40,12 @@ class Loader {
     } catch (const std::exception&) {
     }
     const auto pi_at = s.find("pi");
-    if (pi_at == std::string::npos) fail(node, "'" + key + "': cannot read '" + s + "' as a number");
+    if (pi_at == std::string::npos)
+      fail(node, "'" + key + "': cannot read '" + s + "' as a number");
     double factor = 1.0;
     std::string head = s.substr(0, pi_at);
-    if (head == "-") factor = -1.0;
+    if (head == "-")
+      factor = -1.0;
     else if (!head.empty()) {
       if (head.back() != '*') fail(node, "'" + key + "': cannot read '" + s + "'");
       factor = std::stod(head.substr(0, head.size() - 1));
@@ -82,7 +85,8 @@ class Loader {
 
   // A pose given as {dh: {...}} (one fixed row in `convention`) or {xyz, rpy}.
   Eigen::Isometry3d pose(const YAML::Node& map, bool modified) const {
-    if (const YAML::Node dh = map["dh"]) return modified ? modified_row(row(dh)) : standard_row(row(dh));
+    if (const YAML::Node dh = map["dh"])
+      return modified ? modified_row(row(dh)) : standard_row(row(dh));
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     if (const YAML::Node xyz = map["xyz"]) T.translation() = vec3(xyz, "xyz");
     if (const YAML::Node rpy = map["rpy"]) T.linear() = rotation_from_rpy(vec3(rpy, "rpy"));
@@ -174,11 +178,16 @@ class Loader {
       const YAML::Node j = joints[k];
       Joint joint;
       joint.name = j["name"] ? j["name"].as<std::string>() : "joint" + std::to_string(k + 1);
-      const std::string link = j["link"] ? j["link"].as<std::string>() : "link" + std::to_string(k + 1);
+      const std::string link =
+          j["link"] ? j["link"].as<std::string>() : "link" + std::to_string(k + 1);
       const std::string type = j["type"] ? j["type"].as<std::string>() : std::string("revolute");
-      if (type == "revolute") joint.type = JointType::kRevolute;
-      else if (type == "prismatic") joint.type = JointType::kPrismatic;
-      else fail(j["type"], "joint '" + joint.name + "': type must be revolute or prismatic, got '" + type + "'");
+      if (type == "revolute")
+        joint.type = JointType::kRevolute;
+      else if (type == "prismatic")
+        joint.type = JointType::kPrismatic;
+      else
+        fail(j["type"],
+             "joint '" + joint.name + "': type must be revolute or prismatic, got '" + type + "'");
       const DhRow r = row(j);
       joint.parent = static_cast<int>(k) - 1;
       joint.axis = Eigen::Vector3d::UnitZ();
@@ -210,9 +219,12 @@ class Loader {
         if (!f["name"] || !f["parent"]) fail(f, "a frame needs 'name' and 'parent'");
         const std::string parent = f["parent"].as<std::string>();
         const int pid = model.find_frame(parent);
-        if (pid < 0) fail(f["parent"], "frame '" + f["name"].as<std::string>() + "': no parent frame '" + parent + "'");
+        if (pid < 0)
+          fail(f["parent"],
+               "frame '" + f["name"].as<std::string>() + "': no parent frame '" + parent + "'");
         const Frame& p = model.frames[static_cast<std::size_t>(pid)];
-        model.add_frame(Frame{f["name"].as<std::string>(), p.body, p.placement * pose(f, modified)});
+        model.add_frame(
+            Frame{f["name"].as<std::string>(), p.body, p.placement * pose(f, modified)});
       }
     }
     return model;

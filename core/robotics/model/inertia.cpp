@@ -3,7 +3,8 @@
 namespace ganglion {
 
 namespace {
-// Steiner term m ([r]x^T [r]x) = m (|r|^2 I - r r^T): inertia of a point mass m at r about the origin.
+// Steiner term m ([r]x^T [r]x) = m (|r|^2 I - r r^T): inertia of a point mass m at r about the
+// origin.
 Eigen::Matrix3d point_mass_inertia(double m, const Eigen::Vector3d& r) {
   return m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
 }

@@ -10,9 +10,9 @@ namespace ganglion {
 /// Inertial parameters of one rigid body, expressed in that body's frame.
 /// The ten parameters that RNEA/CRBA/ABA and their identification use.
 struct Inertia {
-  double mass = 0.0;                                      ///< kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();          ///< centre of mass in the body frame (3), m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      ///< about the com, body axes (3x3), kg*m^2
+  double mass = 0.0;                                  ///< kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass in the body frame (3), m
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the com, body axes (3x3), kg*m^2
 
   /// The same body seen from another frame: `T` is the pose of this body's
   /// frame in the new frame; the com moves, the tensor rotates (R I R^T).

@@ -43,13 +43,14 @@ struct JointDrive {
 /// parent's frame is placement * motion(q): the joint frame is fixed to the
 /// parent and the body frame coincides with the joint frame at q = 0.
 struct Joint {
-  std::string name;                                           ///< unique joint name
-  JointType type = JointType::kRevolute;                      ///< revolute or prismatic
-  int parent = -1;                                            ///< parent body index, -1 for the base
-  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< joint frame in the parent body frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            ///< unit axis in the joint frame (3)
-  JointLimits limits;                                         ///< position, velocity, ... bounds
-  JointDrive drive;                                           ///< rotor, gear and friction
+  std::string name;                       ///< unique joint name
+  JointType type = JointType::kRevolute;  ///< revolute or prismatic
+  int parent = -1;                        ///< parent body index, -1 for the base
+  Eigen::Isometry3d placement =
+      Eigen::Isometry3d::Identity();                ///< joint frame in the parent body frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in the joint frame (3)
+  JointLimits limits;                               ///< position, velocity, ... bounds
+  JointDrive drive;                                 ///< rotor, gear and friction
 };
 
 }  // namespace ganglion

@@ -17,9 +17,12 @@ void snap_rotation(Eigen::Isometry3d& T) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
       double& x = T.linear()(r, c);
-      if (std::abs(x) < 1e-15) x = 0.0;
-      else if (std::abs(x - 1.0) < 1e-15) x = 1.0;
-      else if (std::abs(x + 1.0) < 1e-15) x = -1.0;
+      if (std::abs(x) < 1e-15)
+        x = 0.0;
+      else if (std::abs(x - 1.0) < 1e-15)
+        x = 1.0;
+      else if (std::abs(x + 1.0) < 1e-15)
+        x = -1.0;
     }
   }
 }
@@ -68,8 +71,9 @@ int Model::add_joint(Joint joint, const Inertia& inertia, const std::string& bod
     if (j.name == joint.name) throw std::invalid_argument(who + ": duplicate joint name");
   }
   if (joint.limits.position_min > joint.limits.position_max) {
-    throw std::invalid_argument(who + ": position_min " + std::to_string(joint.limits.position_min) +
-                                " > position_max " + std::to_string(joint.limits.position_max));
+    throw std::invalid_argument(who + ": position_min " +
+                                std::to_string(joint.limits.position_min) + " > position_max " +
+                                std::to_string(joint.limits.position_max));
   }
   snap_rotation(joint.placement);
   axis_kind.push_back(classify_axis(joint.axis));
@@ -105,7 +109,8 @@ int Model::find_frame(std::string_view frame_name) const {
 int Model::frame_id(std::string_view frame_name) const {
   const int id = find_frame(frame_name);
   if (id < 0) {
-    throw std::out_of_range("model '" + name + "': no frame named '" + std::string(frame_name) + "'");
+    throw std::out_of_range("model '" + name + "': no frame named '" + std::string(frame_name) +
+                            "'");
   }
   return id;
 }

@@ -39,9 +39,9 @@ enum class AxisKind { kX, kY, kZ, kGeneral };
 /// column is a signed unit vector (identity, the +-pi/2 twists of DH tables),
 /// FK multiplies by it with column copies instead of a 3x3 product.
 struct PlacementShape {
-  bool signed_permutation = false;  ///< column j of the rotation is sign[j] * e_{index[j]}
-  int index[3] = {0, 1, 2};         ///< source axis of each column
-  double sign[3] = {1.0, 1.0, 1.0}; ///< +-1
+  bool signed_permutation = false;   ///< column j of the rotation is sign[j] * e_{index[j]}
+  int index[3] = {0, 1, 2};          ///< source axis of each column
+  double sign[3] = {1.0, 1.0, 1.0};  ///< +-1
 };
 
 /// Robot model. Treat as immutable once built: algorithms take it by const
@@ -53,7 +53,8 @@ struct Model {
   std::vector<Frame> frames;        ///< named frames; every body has one named after its link
   std::vector<AxisKind> axis_kind;  ///< derived from joints[i].axis by add_joint (nq entries)
   std::vector<PlacementShape> placement_shape;  ///< derived from joints[i].placement (nq entries)
-  std::vector<unsigned char> frame_is_body;  ///< derived: 1 if frame k has identity placement on a body (nframes)
+  std::vector<unsigned char>
+      frame_is_body;  ///< derived: 1 if frame k has identity placement on a body (nframes)
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< gravity in the base frame (3), m/s^2
 
   /// Number of joints = generalized coordinates = velocities.

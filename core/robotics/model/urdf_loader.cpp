@@ -13,8 +13,9 @@ namespace {
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  T.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
   return T;
 }
 
@@ -31,7 +32,8 @@ Inertia link_inertia(const urdf::Link& link) {
 
 class Builder {
  public:
-  Builder(const urdf::ModelInterface& urdf, std::string origin) : urdf_(urdf), origin_(std::move(origin)) {}
+  Builder(const urdf::ModelInterface& urdf, std::string origin)
+      : urdf_(urdf), origin_(std::move(origin)) {}
 
   Model build() {
     model_.name = urdf_.getName();
@@ -63,7 +65,8 @@ class Builder {
         case urdf::Joint::PRISMATIC: {
           Joint joint;
           joint.name = uj->name;
-          joint.type = uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+          joint.type =
+              uj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
           joint.parent = body;
           joint.placement = origin;
           joint.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);

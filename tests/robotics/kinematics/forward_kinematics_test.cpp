@@ -20,7 +20,8 @@ TEST_CASE("Panda FK equals KDL to 1e-12 (URDF and DH models, every link)") {
   for (const char* file : {"panda/panda.urdf", "panda/panda_dh.yaml"}) {
     CAPTURE(file);
     const std::string path = model_path(file);
-    const ganglion::Model m = path.ends_with(".urdf") ? ganglion::load_urdf_file(path) : ganglion::load_dh_file(path);
+    const ganglion::Model m =
+        path.ends_with(".urdf") ? ganglion::load_urdf_file(path) : ganglion::load_dh_file(path);
     ganglion::Data d(m);
     auto gen = ganglion::test::rng(40);
     const auto n = ganglion::test::count_or(500);
@@ -57,7 +58,8 @@ TEST_CASE("frame_forward_kinematics equals the frame of a full sweep") {
     ganglion::forward_kinematics(m, full, q);
     for (int f = 0; f < m.nframes(); ++f) {
       const auto& T = ganglion::frame_forward_kinematics(m, one, q, f);
-      CHECK(ganglion::test::max_abs_diff(T.matrix(), full.frame_pose[static_cast<std::size_t>(f)].matrix()) == 0.0);
+      CHECK(ganglion::test::max_abs_diff(
+                T.matrix(), full.frame_pose[static_cast<std::size_t>(f)].matrix()) == 0.0);
     }
   }
 }
@@ -82,8 +84,9 @@ TEST_CASE("general-axis joints: FK equals an explicit AngleAxis product") {
   ganglion::forward_kinematics(m, d, q);
   const Eigen::Isometry3d T1 = Eigen::Translation3d(0.1, 0.0, 0.2) *
                                Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized());
-  const Eigen::Isometry3d T2 = T1 * Eigen::Translation3d(0.1, 0.0, 0.2) *
-                               Eigen::Translation3d(0.3 * Eigen::Vector3d(0.0, 1.0, 1.0).normalized());
+  const Eigen::Isometry3d T2 =
+      T1 * Eigen::Translation3d(0.1, 0.0, 0.2) *
+      Eigen::Translation3d(0.3 * Eigen::Vector3d(0.0, 1.0, 1.0).normalized());
   CHECK(ganglion::test::max_abs_diff(d.frame_pose[1].matrix(), T2.matrix()) < 1e-15);
 }
 

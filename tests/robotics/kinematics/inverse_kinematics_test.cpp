@@ -20,7 +20,9 @@ using ganglion::test::model_path;
 
 namespace {
 
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
+double angle_diff(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * M_PI));
+}
 
 struct Rate {
   int solved = 0;
@@ -79,23 +81,28 @@ TEST_CASE("analytic 2R IK: both branches reach the tip; one is the original q") 
   const auto n = ganglion::test::count_or(1000);
   for (std::uint64_t k = 0; k < n; ++k) {
     const ganglion::JointVector q = ganglion::test::random_q(m, gen);
-    const Eigen::Vector2d p = ganglion::frame_forward_kinematics(m, d, q, tip).translation().head<2>();
+    const Eigen::Vector2d p =
+        ganglion::frame_forward_kinematics(m, d, q, tip).translation().head<2>();
     int matches = 0;
     for (auto branch : {ganglion::ElbowBranch::kPositive, ganglion::ElbowBranch::kNegative}) {
       Eigen::Vector2d sol;
       REQUIRE(ganglion::ik_planar_2r(0.5, 0.4, p, branch, sol));
       ganglion::JointVector qs(2);
       qs << sol[0], sol[1];
-      const Eigen::Vector2d ps = ganglion::frame_forward_kinematics(m, d, qs, tip).translation().head<2>();
+      const Eigen::Vector2d ps =
+          ganglion::frame_forward_kinematics(m, d, qs, tip).translation().head<2>();
       CHECK((ps - p).norm() < 1e-12);
       if (angle_diff(sol[0], q[0]) < 1e-9 && angle_diff(sol[1], q[1]) < 1e-9) ++matches;
     }
     CHECK(matches >= 1);
   }
   Eigen::Vector2d sol;
-  CHECK_FALSE(ganglion::ik_planar_2r(0.5, 0.4, Eigen::Vector2d(0.95, 0.0), ganglion::ElbowBranch::kPositive, sol));
-  CHECK_FALSE(ganglion::ik_planar_2r(0.5, 0.4, Eigen::Vector2d(0.05, 0.0), ganglion::ElbowBranch::kPositive, sol));
-  REQUIRE(ganglion::ik_planar_2r(0.5, 0.4, Eigen::Vector2d(0.9, 0.0), ganglion::ElbowBranch::kNegative, sol));
+  CHECK_FALSE(ganglion::ik_planar_2r(0.5, 0.4, Eigen::Vector2d(0.95, 0.0),
+                                     ganglion::ElbowBranch::kPositive, sol));
+  CHECK_FALSE(ganglion::ik_planar_2r(0.5, 0.4, Eigen::Vector2d(0.05, 0.0),
+                                     ganglion::ElbowBranch::kPositive, sol));
+  REQUIRE(ganglion::ik_planar_2r(0.5, 0.4, Eigen::Vector2d(0.9, 0.0),
+                                 ganglion::ElbowBranch::kNegative, sol));
   CHECK(std::abs(sol[1]) < 1e-12);
 }
 
@@ -108,7 +115,8 @@ TEST_CASE("analytic RRP IK (seed 004 sec. 1.3) round trip through the DH model")
   for (std::uint64_t k = 0; k < n; ++k) {
     const ganglion::JointVector q = ganglion::test::random_q(m, gen);
     const Eigen::Vector3d p = ganglion::frame_forward_kinematics(m, d, q, tool).translation();
-    const auto branch = q[1] >= 0.0 ? ganglion::ElbowBranch::kPositive : ganglion::ElbowBranch::kNegative;
+    const auto branch =
+        q[1] >= 0.0 ? ganglion::ElbowBranch::kPositive : ganglion::ElbowBranch::kNegative;
     Eigen::Vector3d sol;
     REQUIRE(ganglion::ik_rrp({}, p, branch, sol));
     CHECK(angle_diff(sol[0], q[0]) < 1e-9);
@@ -120,7 +128,8 @@ TEST_CASE("analytic RRP IK (seed 004 sec. 1.3) round trip through the DH model")
   }
 }
 
-TEST_CASE("numeric IK (DLS): success rate on random reachable Panda poses from the neutral posture") {
+TEST_CASE(
+    "numeric IK (DLS): success rate on random reachable Panda poses from the neutral posture") {
   const ganglion::IkOptions opts;  // DLS, pose, 1e-6 m / 1e-6 rad, limits respected
   const auto n = ganglion::test::count_or(1000);
   const Rate r = run_panda(opts, n, 120, 0.0);
@@ -131,11 +140,13 @@ TEST_CASE("numeric IK (DLS): success rate on random reachable Panda poses from t
   CHECK(r.rate() >= 0.995);
 }
 
-TEST_CASE("numeric IK: pseudo-inverse and DLS from nearby starts, Jacobian transpose position-only") {
+TEST_CASE(
+    "numeric IK: pseudo-inverse and DLS from nearby starts, Jacobian transpose position-only") {
   ganglion::IkOptions pinv;
   pinv.method = ganglion::IkMethod::kPseudoInverse;
   const Rate rp = run_panda(pinv, 200, 121, 0.2);
-  MESSAGE("pseudo-inverse: ", 100.0 * rp.rate(), "%, mean iterations ", static_cast<double>(rp.iterations) / rp.total);
+  MESSAGE("pseudo-inverse: ", 100.0 * rp.rate(), "%, mean iterations ",
+          static_cast<double>(rp.iterations) / rp.total);
   CHECK(rp.rate() >= 0.98);
 
   ganglion::IkOptions jt;
@@ -186,7 +197,8 @@ TEST_CASE("IK step and iterative IK allocate nothing") {
   const ganglion::Model m = ganglion::load_urdf_file(model_path("panda/panda.urdf"));
   ganglion::Data d(m);
   const int flange = m.frame_id("flange");
-  const ganglion::JointVector q_true = ganglion::JointVector::Constant(7, 0.3) - 0.5 * ganglion::JointVector::Unit(7, 3);
+  const ganglion::JointVector q_true =
+      ganglion::JointVector::Constant(7, 0.3) - 0.5 * ganglion::JointVector::Unit(7, 3);
   const Eigen::Isometry3d target = ganglion::frame_forward_kinematics(m, d, q_true, flange);
   ganglion::IkOptions opts;
   opts.nullspace_gain = 0.1;

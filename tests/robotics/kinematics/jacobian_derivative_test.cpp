@@ -97,8 +97,9 @@ TEST_CASE("analytical Jacobians equal finite differences of RPY and ZYZ angles")
       };
       const Eigen::Vector3d phi = angles(q);
       // Stay clear of the representation singularity and the +-pi wrap of the angles.
-      const bool singular = conv == ganglion::EulerConvention::kRpy ? std::abs(std::cos(phi[1])) < 0.1
-                                                                    : std::abs(std::sin(phi[1])) < 0.1;
+      const bool singular = conv == ganglion::EulerConvention::kRpy
+                                ? std::abs(std::cos(phi[1])) < 0.1
+                                : std::abs(std::sin(phi[1])) < 0.1;
       if (singular || (phi.cwiseAbs().array() > 3.0).any()) continue;
       ganglion::forward_kinematics(m, d, q);
       const ganglion::Jacobian& JA = ganglion::analytical_jacobian(m, d, flange, conv);
@@ -124,7 +125,8 @@ TEST_CASE("manipulability: planar 2R a1 a2 |sin q2|; smallest singular value = S
   for (int k = 0; k < 50; ++k) {
     const ganglion::JointVector q = ganglion::test::random_q(m, gen);
     const ganglion::Jacobian& J = ganglion::compute_frame_jacobian(m, d, q, m.frame_id("tip"));
-    CHECK(ganglion::manipulability(J, 2) == doctest::Approx(0.5 * 0.4 * std::abs(std::sin(q[1]))).epsilon(1e-12));
+    CHECK(ganglion::manipulability(J, 2) ==
+          doctest::Approx(0.5 * 0.4 * std::abs(std::sin(q[1]))).epsilon(1e-12));
   }
   const ganglion::Model p = load("panda/panda.urdf");
   ganglion::Data dp(p);
@@ -133,8 +135,10 @@ TEST_CASE("manipulability: planar 2R a1 a2 |sin q2|; smallest singular value = S
     const ganglion::Jacobian& J = ganglion::compute_frame_jacobian(p, dp, q, p.frame_id("flange"));
     const Eigen::MatrixXd Jd = J;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jd);
-    CHECK(ganglion::smallest_singular_value(J) == doctest::Approx(svd.singularValues().minCoeff()).epsilon(1e-9));
-    CHECK(ganglion::manipulability(J) == doctest::Approx(svd.singularValues().prod()).epsilon(1e-9));
+    CHECK(ganglion::smallest_singular_value(J) ==
+          doctest::Approx(svd.singularValues().minCoeff()).epsilon(1e-9));
+    CHECK(ganglion::manipulability(J) ==
+          doctest::Approx(svd.singularValues().prod()).epsilon(1e-9));
   }
 }
 

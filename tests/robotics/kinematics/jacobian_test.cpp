@@ -79,7 +79,8 @@ TEST_CASE("Jacobians equal finite differences on every shipped model, world and 
       CHECK(ganglion::test::max_abs_diff(Jw, fd) < 1e-8);
       // Local: the same columns in the frame's axes.
       const Eigen::Matrix3d R = d.frame_pose[static_cast<std::size_t>(frame)].linear();
-      const ganglion::Jacobian Jl = ganglion::frame_point_jacobian(m, d, frame, point, ganglion::ReferenceFrame::kLocal);
+      const ganglion::Jacobian Jl =
+          ganglion::frame_point_jacobian(m, d, frame, point, ganglion::ReferenceFrame::kLocal);
       ganglion::Jacobian rotated(6, m.nq());
       rotated.topRows<3>() = R * Jl.topRows<3>();
       rotated.bottomRows<3>() = R * Jl.bottomRows<3>();
@@ -120,6 +121,7 @@ TEST_CASE("Jacobian allocates nothing") {
   const int flange = m.frame_id("flange");
   ganglion::test::AllocationGuard guard;
   ganglion::compute_frame_jacobian(m, d, q, flange);
-  ganglion::frame_point_jacobian(m, d, flange, Eigen::Vector3d(0, 0, 0.1), ganglion::ReferenceFrame::kLocal);
+  ganglion::frame_point_jacobian(m, d, flange, Eigen::Vector3d(0, 0, 0.1),
+                                 ganglion::ReferenceFrame::kLocal);
   CHECK(guard.count() == 0);
 }

@@ -5,7 +5,8 @@
 ///
 /// Modified DH: T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(q_i) Tz(d_i). A KDL
 /// segment applies its joint first, then its tip frame, so the chain is
-///   [fixed: Rx(alpha_0) Tx(a_0)] [RotZ, Tz(d_1) Rx(alpha_1) Tx(a_1)] ... [RotZ, Tz(d_7) Tz(0.107)].
+///   [fixed: Rx(alpha_0) Tx(a_0)] [RotZ, Tz(d_1) Rx(alpha_1) Tx(a_1)] ... [RotZ, Tz(d_7)
+///   Tz(0.107)].
 
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
@@ -38,11 +39,11 @@ inline KDL::Chain kdl_panda_chain() {
   chain.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::None), pre(rows[0])));
   for (std::size_t i = 0; i < 7; ++i) {
     const KDL::Frame tip = KDL::Frame(KDL::Vector(0, 0, rows[i].d)) * pre(rows[i + 1]);
-    const KDL::Frame last = KDL::Frame(KDL::Vector(0, 0, rows[i].d)) * KDL::Frame(KDL::Vector(0, 0, rows[7].d));
+    const KDL::Frame last =
+        KDL::Frame(KDL::Vector(0, 0, rows[i].d)) * KDL::Frame(KDL::Vector(0, 0, rows[7].d));
     std::string name = "link";
     name += std::to_string(i + 1);
-    chain.addSegment(KDL::Segment(name, KDL::Joint(KDL::Joint::RotZ),
-                                  i == 6 ? last : tip));
+    chain.addSegment(KDL::Segment(name, KDL::Joint(KDL::Joint::RotZ), i == 6 ? last : tip));
   }
   return chain;
 }

@@ -89,9 +89,11 @@ TEST_CASE("rate maps T(phi) equal finite differences of R(phi(t))") {
   for (int k = 0; k < 100; ++k) {
     const Vector3d phi(u(gen), u(gen) * 0.9 + (k % 2 ? 0.0 : 1.6), u(gen));
     const Vector3d phidot(u(gen), u(gen), u(gen));
-    const Vector3d w_rpy = fd_omega([&](double t) { return ganglion::rotation_from_rpy(phi + t * phidot); });
+    const Vector3d w_rpy =
+        fd_omega([&](double t) { return ganglion::rotation_from_rpy(phi + t * phidot); });
     CHECK((ganglion::rpy_rate_map(phi) * phidot - w_rpy).norm() < 1e-8);
-    const Vector3d w_zyz = fd_omega([&](double t) { return ganglion::rotation_from_zyz(phi + t * phidot); });
+    const Vector3d w_zyz =
+        fd_omega([&](double t) { return ganglion::rotation_from_zyz(phi + t * phidot); });
     CHECK((ganglion::zyz_rate_map(phi) * phidot - w_zyz).norm() < 1e-8);
   }
 }
@@ -116,8 +118,10 @@ TEST_CASE("quaternion <-> matrix round trips, near 0 and near 180 degrees") {
       const Vector3d w = ganglion::so3_log(R);
       CHECK(w.norm() <= M_PI + 1e-12);
       CHECK((ganglion::so3_exp(w) - R).norm() < 1e-13);
-      if (angle < M_PI - 1e-9) CHECK((w - angle * axis).norm() < 1e-9);
-      else CHECK(std::min((w - angle * axis).norm(), (w + angle * axis).norm()) < 1e-7);
+      if (angle < M_PI - 1e-9)
+        CHECK((w - angle * axis).norm() < 1e-9);
+      else
+        CHECK(std::min((w - angle * axis).norm(), (w + angle * axis).norm()) < 1e-7);
     }
   }
 }

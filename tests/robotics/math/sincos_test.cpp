@@ -2,9 +2,9 @@
 // ranges joints use, quadrant boundaries, large and non-finite inputs.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <algorithm>
 #include <random>
 
 #include "robotics/math/sincos.hpp"

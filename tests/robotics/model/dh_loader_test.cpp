@@ -18,7 +18,8 @@ TEST_CASE("Panda DH: q = 0 flange at (0.088, 0, 0.926), limits and inertias load
   REQUIRE(m.nq() == 7);
   ganglion::Data d(m);
   ganglion::forward_kinematics(m, d, ganglion::JointVector::Zero(7));
-  const Eigen::Vector3d p = d.frame_pose[static_cast<std::size_t>(m.frame_id("flange"))].translation();
+  const Eigen::Vector3d p =
+      d.frame_pose[static_cast<std::size_t>(m.frame_id("flange"))].translation();
   CHECK((p - Eigen::Vector3d(0.088, 0.0, 0.926)).norm() < 1e-12);
   CHECK(m.joints[3].limits.position_max == doctest::Approx(-0.0698));
   CHECK(m.joints[6].limits.jerk == doctest::Approx(10000));
@@ -57,9 +58,12 @@ TEST_CASE("planar 2R DH equals x = a1 c1 + a2 c12, y = a1 s1 + a2 s12") {
     const ganglion::JointVector q = ganglion::test::random_q(m, gen);
     ganglion::forward_kinematics(m, d, q);
     const auto& T = d.frame_pose[static_cast<std::size_t>(m.frame_id("tip"))];
-    CHECK(std::abs(T.translation().x() - (0.5 * std::cos(q[0]) + 0.4 * std::cos(q[0] + q[1]))) < 1e-14);
-    CHECK(std::abs(T.translation().y() - (0.5 * std::sin(q[0]) + 0.4 * std::sin(q[0] + q[1]))) < 1e-14);
-    CHECK(std::abs(Eigen::AngleAxisd(T.linear()).angle() - std::abs(std::remainder(q[0] + q[1], 2 * M_PI))) < 1e-9);
+    CHECK(std::abs(T.translation().x() - (0.5 * std::cos(q[0]) + 0.4 * std::cos(q[0] + q[1]))) <
+          1e-14);
+    CHECK(std::abs(T.translation().y() - (0.5 * std::sin(q[0]) + 0.4 * std::sin(q[0] + q[1]))) <
+          1e-14);
+    CHECK(std::abs(Eigen::AngleAxisd(T.linear()).angle() -
+                   std::abs(std::remainder(q[0] + q[1], 2 * M_PI))) < 1e-9);
   }
   CHECK((m.gravity - Eigen::Vector3d(0, -9.81, 0)).norm() == 0.0);
 }
@@ -84,8 +88,12 @@ joints:
     return std::string();
   };
   CHECK(msg("name: t\njoints: [{a: 1}]\n").find("missing key 'convention'") != std::string::npos);
-  CHECK(msg("convention: craig\njoints: [{a: 1}]\n").find("robot.yaml:1:13: convention must be") == 0);
-  CHECK(msg("convention: modified\njoints: [{a: one}]\n").find("cannot read 'one'") != std::string::npos);
-  CHECK(msg("convention: modified\njoints: [{type: helical}]\n").find("type must be revolute or prismatic") != std::string::npos);
-  CHECK(msg("convention: modified\njoints: [{inertial: {mass: 1, inertia: [1, 2]}}]\n").find("6 numbers") != std::string::npos);
+  CHECK(msg("convention: craig\njoints: [{a: 1}]\n").find("robot.yaml:1:13: convention must be") ==
+        0);
+  CHECK(msg("convention: modified\njoints: [{a: one}]\n").find("cannot read 'one'") !=
+        std::string::npos);
+  CHECK(msg("convention: modified\njoints: [{type: helical}]\n")
+            .find("type must be revolute or prismatic") != std::string::npos);
+  CHECK(msg("convention: modified\njoints: [{inertial: {mass: 1, inertia: [1, 2]}}]\n")
+            .find("6 numbers") != std::string::npos);
 }

@@ -59,7 +59,8 @@ TEST_CASE("configuration errors name the thing, expected and got") {
         std::string::npos);
   bad.parent = 0;
   bad.name = "j1";
-  CHECK(message_of([&] { m.add_joint(bad, {}, "l3"); }).find("duplicate joint name") != std::string::npos);
+  CHECK(message_of([&] { m.add_joint(bad, {}, "l3"); }).find("duplicate joint name") !=
+        std::string::npos);
   const std::string size_msg =
       message_of([&] { m.check_joint_vector(ganglion::JointVector::Zero(3), "q"); });
   CHECK(size_msg == "model 'toy': q has 3 entries, the model has 2 joints");

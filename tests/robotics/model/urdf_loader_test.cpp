@@ -30,7 +30,8 @@ void check_models_agree(const ganglion::Model& a, const ganglion::Model& b, std:
     CHECK(ja.limits.position_max == doctest::Approx(jb.limits.position_max));
     CHECK(ja.limits.velocity == doctest::Approx(jb.limits.velocity));
     CHECK(ja.limits.effort == doctest::Approx(jb.limits.effort));
-    CHECK(a.inertias[static_cast<std::size_t>(i)].mass == doctest::Approx(b.inertias[static_cast<std::size_t>(i)].mass));
+    CHECK(a.inertias[static_cast<std::size_t>(i)].mass ==
+          doctest::Approx(b.inertias[static_cast<std::size_t>(i)].mass));
   }
   ganglion::Data da(a), db(b);
   auto gen = ganglion::test::rng(salt);
@@ -44,8 +45,9 @@ void check_models_agree(const ganglion::Model& a, const ganglion::Model& b, std:
       const int g = b.find_frame(a.frames[static_cast<std::size_t>(f)].name);
       if (g < 0) continue;
       ++common;
-      const double err = ganglion::test::max_abs_diff(da.frame_pose[static_cast<std::size_t>(f)].matrix(),
-                                                      db.frame_pose[static_cast<std::size_t>(g)].matrix());
+      const double err =
+          ganglion::test::max_abs_diff(da.frame_pose[static_cast<std::size_t>(f)].matrix(),
+                                       db.frame_pose[static_cast<std::size_t>(g)].matrix());
       CHECK_MESSAGE(err < 1e-12, "frame ", a.frames[static_cast<std::size_t>(f)].name);
     }
     for (int i = 0; i < a.nq(); ++i) {
@@ -67,10 +69,10 @@ TEST_CASE("shipped models: URDF and DH agree") {
     const char* dh;
   };
   std::uint64_t salt = 30;
-  for (const Pair p : {Pair{"panda/panda.urdf", "panda/panda_dh.yaml"},
-                       Pair{"planar_2r/planar_2r.urdf", "planar_2r/planar_2r_dh.yaml"},
-                       Pair{"rrp/rrp.urdf", "rrp/rrp_dh.yaml"},
-                       Pair{"scara/scara.urdf", "scara/scara_dh.yaml"}}) {
+  for (const Pair p :
+       {Pair{"panda/panda.urdf", "panda/panda_dh.yaml"},
+        Pair{"planar_2r/planar_2r.urdf", "planar_2r/planar_2r_dh.yaml"},
+        Pair{"rrp/rrp.urdf", "rrp/rrp_dh.yaml"}, Pair{"scara/scara.urdf", "scara/scara_dh.yaml"}}) {
     CAPTURE(p.urdf);
     const ganglion::Model u = ganglion::load_urdf_file(model_path(p.urdf));
     const ganglion::Model d = ganglion::load_dh_file(model_path(p.dh));
@@ -100,7 +102,9 @@ TEST_CASE("planar hand: a branching tree with fingertips where the lengths put t
   ganglion::Data d(m);
   ganglion::JointVector q = ganglion::JointVector::Zero(6);
   ganglion::forward_kinematics(m, d, q);
-  const auto tip = [&](const char* n) { return d.frame_pose[static_cast<std::size_t>(m.frame_id(n))].translation(); };
+  const auto tip = [&](const char* n) {
+    return d.frame_pose[static_cast<std::size_t>(m.frame_id(n))].translation();
+  };
   CHECK((tip("left_tip") - Eigen::Vector3d(0.17, 0.03, 0.0)).norm() < 1e-15);
   CHECK((tip("right_tip") - Eigen::Vector3d(0.17, -0.03, 0.0)).norm() < 1e-15);
   // Curl the left finger's first joint by 90 degrees: its tip goes to (0.05, 0.15).
