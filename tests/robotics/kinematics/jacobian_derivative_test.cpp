@@ -35,9 +35,10 @@ ganglion::Model load(const std::string& file) {
 TEST_CASE("Jdot qdot equals d/dt J(q + t qdot) qdot by central differences; twist = J qdot") {
   std::uint64_t salt = 70;
   for (const char* file : {"panda/panda.urdf", "rrp/rrp_dh.yaml", "scara/scara_dh.yaml",
-                           "planar_hand/planar_hand.urdf"}) {
+                           "planar_hand/planar_hand.urdf", "mixed"}) {
     CAPTURE(file);
-    const ganglion::Model m = load(file);
+    const ganglion::Model m =
+        std::string(file) == "mixed" ? ganglion::test::mixed_test_model() : load(file);
     ganglion::Data d(m), fd(m);
     auto gen = ganglion::test::rng(++salt);
     for (int k = 0; k < 30; ++k) {

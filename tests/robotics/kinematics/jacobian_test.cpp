@@ -64,9 +64,10 @@ TEST_CASE("Panda Jacobian equals KDL's to 1e-12") {
 TEST_CASE("Jacobians equal finite differences on every shipped model, world and local") {
   std::uint64_t salt = 51;
   for (const char* file : {"panda/panda_dh.yaml", "planar_2r/planar_2r_dh.yaml", "rrp/rrp_dh.yaml",
-                           "scara/scara.urdf", "planar_hand/planar_hand.urdf"}) {
+                           "scara/scara.urdf", "planar_hand/planar_hand.urdf", "mixed"}) {
     CAPTURE(file);
-    const ganglion::Model m = load(file);
+    const ganglion::Model m =
+        std::string(file) == "mixed" ? ganglion::test::mixed_test_model() : load(file);
     ganglion::Data d(m);
     auto gen = ganglion::test::rng(++salt);
     for (int k = 0; k < 20; ++k) {
