@@ -1,5 +1,8 @@
 #include "robotics/model/data.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace ganglion {
 
 Data::Data(const Model& model)
@@ -17,5 +20,16 @@ Data::Data(const Model& model)
       ik_q(JointVector::Zero(model.nq())),
       ik_dq(JointVector::Zero(model.nq())),
       ik_best_q(JointVector::Zero(model.nq())) {}
+
+void check_data(const Model& model, const Data& data) {
+  const auto joints = static_cast<int>(data.body_pose.size());
+  const auto frames = static_cast<int>(data.frame_pose.size());
+  if (joints != model.nq() || frames != model.nframes()) {
+    throw std::invalid_argument("model '" + model.name + "': data has " + std::to_string(joints) +
+                                " joints and " + std::to_string(frames) + " frames, the model " +
+                                std::to_string(model.nq()) + " joints and " +
+                                std::to_string(model.nframes()) + " frames");
+  }
+}
 
 }  // namespace ganglion

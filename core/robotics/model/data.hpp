@@ -48,4 +48,10 @@ struct Data {
   JointVector ik_best_q;  ///< solve_ik: best iterate across restarts (nq), rad or m
 };
 
+/// Throws std::invalid_argument unless `data` was sized for `model` (same
+/// joint and frame counts), naming both: "model 'panda': data has 3 joints and
+/// 5 frames, the model 7 joints and 10 frames". For configure() time; the
+/// algorithms only debug-assert.
+void check_data(const Model& model, const Data& data);
+
 }  // namespace ganglion

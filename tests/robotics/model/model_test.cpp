@@ -65,6 +65,14 @@ TEST_CASE("configuration errors name the thing, expected and got") {
       message_of([&] { m.check_joint_vector(ganglion::JointVector::Zero(3), "q"); });
   CHECK(size_msg == "model 'toy': q has 3 entries, the model has 2 joints");
   CHECK(message_of([&] { (void)m.frame_id("nope"); }) == "model 'toy': no frame named 'nope'");
+  ganglion::Model other = m;
+  ganglion::Joint extra;
+  extra.name = "j9";
+  other.add_joint(extra, {}, "l9");
+  const ganglion::Data small(m);
+  CHECK(message_of([&] { ganglion::check_data(other, small); }) ==
+        "model 'toy': data has 2 joints and 2 frames, the model 3 joints and 3 frames");
+  CHECK(message_of([&] { ganglion::check_data(m, small); }).empty());
 }
 
 TEST_CASE("Inertia::combine: two point masses and the parallel-axis theorem") {
