@@ -14,9 +14,6 @@ namespace ganglion {
 
 namespace {
 
-using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 6, 6>;
-using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 6, 1>;
-
 // splitmix64: a tiny, allocation-free generator for the restarts.
 std::uint64_t next_random(std::uint64_t& state) {
   std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
@@ -36,26 +33,31 @@ void clamp_to_limits(const Model& model, JointVector& q) {
   }
 }
 
-// The step of one law, given the task rows J (m x n) and error e (m).
-void differential_step(const Model& model, Data& data, const JointVector& q, int m,
+// The step of one law, given the task rows J (M x n) and error e (M); M = 6
+// (pose) or 3 (position) is a template argument so the M x M factorizations
+// are fixed-size (unrolled) code.
+template <int M>
+void differential_step(const Model& model, Data& data, const JointVector& q,
                        const Eigen::Matrix<double, 6, 1>& err, const IkOptions& options) {
+  using SquareM = Eigen::Matrix<double, M, M>;
+  using VectorM = Eigen::Matrix<double, M, 1>;
   const int n = model.nq();
-  const auto J = data.J.topRows(m);
-  const TaskVector e = err.head(m);
+  const auto J = data.J.template topRows<M>();
+  const VectorM e = err.template head<M>();
   JointVector& dq = data.ik_dq;
   dq.resize(n);
 
   if (options.method == IkMethod::kJacobianTranspose) {
     dq.noalias() = J.transpose() * e;
-    const TaskVector JJte = J * dq;
+    const VectorM JJte = J * dq;
     const double denom = JJte.squaredNorm();
     dq *= denom > 0.0 ? e.dot(JJte) / denom : 0.0;
   } else {
     // A0 = J J^T (+ a tiny ridge so the factorization survives rank loss).
-    TaskMatrix A0(m, m);
+    SquareM A0;
     A0.noalias() = J * J.transpose();
     A0.diagonal().array() += 1e-12 * (1.0 + A0.trace());
-    const Eigen::LDLT<TaskMatrix> exact(A0);
+    const Eigen::LDLT<SquareM> exact(A0);
     double lambda2 = 0.0;
     if (options.method == IkMethod::kDampedLeastSquares) {
       const double w = std::sqrt(std::max(0.0, exact.vectorD().prod()));  // sqrt(det(J J^T))
@@ -66,13 +68,13 @@ void differential_step(const Model& model, Data& data, const JointVector& q, int
       }
     }
     if (lambda2 > 0.0) {
-      TaskMatrix A = A0;
+      SquareM A = A0;
       A.diagonal().array() += lambda2;
-      const Eigen::LDLT<TaskMatrix> damped(A);
-      const TaskVector y = damped.solve(e);
+      const Eigen::LDLT<SquareM> damped(A);
+      const VectorM y = damped.solve(e);
       dq.noalias() = J.transpose() * y;
     } else {
-      const TaskVector y = exact.solve(e);
+      const VectorM y = exact.solve(e);
       dq.noalias() = J.transpose() * y;
     }
     if (options.nullspace_gain != 0.0) {
@@ -80,14 +82,22 @@ void differential_step(const Model& model, Data& data, const JointVector& q, int
       // the secondary task leaves the primary one alone even while damped.
       const JointVector rest = options.rest.size() == n ? options.rest : model.neutral();
       const JointVector z = options.nullspace_gain * (rest - q);
-      const TaskVector Jz = J * z;
-      const TaskVector yz = exact.solve(Jz);
+      const VectorM Jz = J * z;
+      const VectorM yz = exact.solve(Jz);
       dq += z;
       dq.noalias() -= J.transpose() * yz;
     }
   }
   const double biggest = dq.cwiseAbs().maxCoeff();
   if (biggest > options.max_step) dq *= options.max_step / biggest;
+}
+
+void differential_step(const Model& model, Data& data, const JointVector& q,
+                       const Eigen::Matrix<double, 6, 1>& err, const IkOptions& options) {
+  if (options.task == IkTask::kPose)
+    differential_step<6>(model, data, q, err, options);
+  else
+    differential_step<3>(model, data, q, err, options);
 }
 
 }  // namespace
@@ -109,7 +119,7 @@ const JointVector& ik_step(const Model& model, Data& data, const JointVector& q,
   assert(q.size() == model.nq());
   const Eigen::Matrix<double, 6, 1> e = ik_error(model, data, q, frame, target, options.task);
   frame_jacobian(model, data, frame, ReferenceFrame::kWorldAligned);
-  differential_step(model, data, q, options.task == IkTask::kPose ? 6 : 3, e, options);
+  differential_step(model, data, q, e, options);
   return data.ik_dq;
 }
 
@@ -117,7 +127,6 @@ IkResult solve_ik(const Model& model, Data& data, int frame, const Eigen::Isomet
                   const JointVector& q_init, const IkOptions& options) {
   assert(q_init.size() == model.nq());
   const int n = model.nq();
-  const int m = options.task == IkTask::kPose ? 6 : 3;
   IkResult result;
   std::uint64_t rng = options.seed;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -153,7 +162,7 @@ IkResult solve_ik(const Model& model, Data& data, int frame, const Eigen::Isomet
       }
       if (it == options.max_iterations) break;
       frame_jacobian(model, data, frame, ReferenceFrame::kWorldAligned);
-      differential_step(model, data, q, m, e, options);
+      differential_step(model, data, q, e, options);
       q += data.ik_dq;
       if (options.respect_limits) clamp_to_limits(model, q);
       ++result.iterations;
