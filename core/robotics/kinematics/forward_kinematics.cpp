@@ -93,16 +93,27 @@ void body_sweep(const Model& model, Data& data, const JointVector& q, int last_b
 void frame_update(const Model& model, Data& data, int k) {
   const auto uk = static_cast<std::size_t>(k);
   const Frame& f = model.frames[uk];
-  if (f.body < 0) {
-    data.frame_pose[uk] = f.placement;
-    return;
+  Eigen::Isometry3d& out = data.frame_pose[uk];
+  switch (model.frame_kind[uk]) {
+    case FrameKind::kOnBase:
+      return;  // constant, written by Data's constructor
+    case FrameKind::kBodyOrigin: {
+      const Eigen::Isometry3d& B = data.body_pose[static_cast<std::size_t>(f.body)];
+      out.linear() = B.linear();
+      out.translation() = B.translation();
+      return;
+    }
+    case FrameKind::kTranslated: {
+      const Eigen::Isometry3d& B = data.body_pose[static_cast<std::size_t>(f.body)];
+      out.linear() = B.linear();
+      out.translation().noalias() = B.linear() * f.placement.translation();
+      out.translation() += B.translation();
+      return;
+    }
+    default:
+      compose(data.body_pose[static_cast<std::size_t>(f.body)], f.placement, out);
+      return;
   }
-  const Eigen::Isometry3d& B = data.body_pose[static_cast<std::size_t>(f.body)];
-  if (model.frame_is_body[uk] != 0) {
-    data.frame_pose[uk].linear() = B.linear();
-    data.frame_pose[uk].translation() = B.translation();
-  } else
-    compose(B, f.placement, data.frame_pose[uk]);
 }
 
 }  // namespace

@@ -19,7 +19,13 @@ Data::Data(const Model& model)
       jdot_qdot(Eigen::Matrix<double, 6, 1>::Zero()),
       ik_q(JointVector::Zero(model.nq())),
       ik_dq(JointVector::Zero(model.nq())),
-      ik_best_q(JointVector::Zero(model.nq())) {}
+      ik_best_q(JointVector::Zero(model.nq())) {
+  // Frames fixed to the base never move: forward kinematics leaves them alone.
+  for (int k = 0; k < model.nframes(); ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    if (model.frame_kind[uk] == FrameKind::kOnBase) frame_pose[uk] = model.frames[uk].placement;
+  }
+}
 
 void check_data(const Model& model, const Data& data) {
   const auto joints = static_cast<int>(data.body_pose.size());

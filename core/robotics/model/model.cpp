@@ -94,7 +94,14 @@ int Model::add_frame(Frame frame) {
   if (find_frame(frame.name) >= 0) {
     throw std::invalid_argument("model '" + name + "': duplicate frame name '" + frame.name + "'");
   }
-  frame_is_body.push_back(frame.body >= 0 && frame.placement.matrix().isIdentity(0.0) ? 1 : 0);
+  FrameKind kind = FrameKind::kGeneral;
+  if (frame.body < 0)
+    kind = FrameKind::kOnBase;
+  else if (frame.placement.matrix().isIdentity(0.0))
+    kind = FrameKind::kBodyOrigin;
+  else if (frame.placement.linear().isIdentity(0.0))
+    kind = FrameKind::kTranslated;
+  frame_kind.push_back(kind);
   frames.push_back(std::move(frame));
   return nframes() - 1;
 }

@@ -44,6 +44,14 @@ struct PlacementShape {
   double sign[3] = {1.0, 1.0, 1.0};  ///< +-1
 };
 
+/// How a frame sits on its body; derived by add_frame so FK can skip work.
+enum class FrameKind {
+  kOnBase,      ///< fixed to the base: its pose never changes (set once by Data's constructor)
+  kBodyOrigin,  ///< identity placement: the body's pose
+  kTranslated,  ///< placement is a pure translation
+  kGeneral,     ///< any other placement
+};
+
 /// Robot model. Treat as immutable once built: algorithms take it by const
 /// reference, and a Data made from it stays valid only while it is unchanged.
 struct Model {
@@ -53,8 +61,7 @@ struct Model {
   std::vector<Frame> frames;        ///< named frames; every body has one named after its link
   std::vector<AxisKind> axis_kind;  ///< derived from joints[i].axis by add_joint (nq entries)
   std::vector<PlacementShape> placement_shape;  ///< derived from joints[i].placement (nq entries)
-  std::vector<unsigned char>
-      frame_is_body;  ///< derived: 1 if frame k has identity placement on a body (nframes)
+  std::vector<FrameKind> frame_kind;  ///< derived from frames[k] by add_frame (nframes entries)
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< gravity in the base frame (3), m/s^2
 
   /// Number of joints = generalized coordinates = velocities.
