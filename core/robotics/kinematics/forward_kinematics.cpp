@@ -90,7 +90,7 @@ void body_sweep(const Model& model, Data& data, const JointVector& q, int last_b
   }
 }
 
-void frame_update(const Model& model, Data& data, int k) {
+inline void frame_update(const Model& model, Data& data, int k) {
   const auto uk = static_cast<std::size_t>(k);
   const Frame& f = model.frames[uk];
   Eigen::Isometry3d& out = data.frame_pose[uk];
@@ -119,7 +119,8 @@ void frame_update(const Model& model, Data& data, int k) {
 }  // namespace
 
 void update_frame_poses(const Model& model, Data& data) {
-  for (int k = 0; k < model.nframes(); ++k) frame_update(model, data, k);
+  const int nframes = model.nframes();
+  for (int k = 0; k < nframes; ++k) frame_update(model, data, k);
 }
 
 const std::vector<Eigen::Isometry3d>& forward_kinematics(const Model& model, Data& data,
