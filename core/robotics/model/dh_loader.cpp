@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <stdexcept>
 
@@ -59,6 +60,23 @@ class Loader {
     return factor * std::numbers::pi / divisor;
   }
 
+  // Rejects keys outside `allowed`, so a typo ("alpah") fails instead of silently meaning 0.
+  void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed,
+                  const char* what) const {
+    if (!map.IsMap()) fail(map, std::string(what) + " must be a map");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      bool known = false;
+      std::string list;
+      for (const char* a : allowed) {
+        known = known || key == a;
+        list += list.empty() ? a : std::string(", ") + a;
+      }
+      if (!known)
+        fail(kv.first, "unknown key '" + key + "' in " + what + " (expected one of: " + list + ")");
+    }
+  }
+
   double number_or(const YAML::Node& map, const std::string& key, double fallback) const {
     const YAML::Node n = map[key];
     return n ? number(n, key) : fallback;
@@ -85,6 +103,9 @@ class Loader {
 
   // A pose given as {dh: {...}} (one fixed row in `convention`) or {xyz, rpy}.
   Eigen::Isometry3d pose(const YAML::Node& map, bool modified) const {
+    if (const YAML::Node dh = map["dh"]) {
+      check_keys(dh, {"a", "alpha", "d", "theta"}, "a dh row");
+    }
     if (const YAML::Node dh = map["dh"])
       return modified ? modified_row(row(dh)) : standard_row(row(dh));
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -114,6 +135,7 @@ class Loader {
   JointLimits limits(const YAML::Node& map) const {
     JointLimits l;
     if (!map) return l;
+    check_keys(map, {"lower", "upper", "velocity", "acceleration", "jerk", "effort"}, "limits");
     l.position_min = number_or(map, "lower", l.position_min);
     l.position_max = number_or(map, "upper", l.position_max);
     l.velocity = number_or(map, "velocity", l.velocity);
@@ -126,6 +148,7 @@ class Loader {
   JointDrive drive(const YAML::Node& map) const {
     JointDrive d;
     if (!map) return d;
+    check_keys(map, {"rotor_inertia", "gear_ratio", "viscous", "coulomb"}, "drive");
     d.rotor_inertia = number_or(map, "rotor_inertia", d.rotor_inertia);
     d.gear_ratio = number_or(map, "gear_ratio", d.gear_ratio);
     d.viscous_friction = number_or(map, "viscous", d.viscous_friction);
@@ -136,6 +159,7 @@ class Loader {
   Inertia inertial(const YAML::Node& map) const {
     Inertia in;
     if (!map) return in;
+    check_keys(map, {"mass", "com", "inertia"}, "inertial");
     in.mass = required(map, "mass");
     if (in.mass < 0.0) fail(map["mass"], "mass must be >= 0");
     if (const YAML::Node c = map["com"]) in.com = vec3(c, "com");
@@ -152,6 +176,7 @@ class Loader {
 
   Model load(const YAML::Node& root) {
     if (!root.IsMap()) fail(root, "expected a map with keys name, convention, joints");
+    check_keys(root, {"name", "convention", "gravity", "base", "joints", "frames"}, "the model");
     Model model;
     model.name = root["name"] ? root["name"].as<std::string>() : std::string("robot");
     const YAML::Node conv = root["convention"];
@@ -176,6 +201,9 @@ class Loader {
     Eigen::Isometry3d previous = base;
     for (std::size_t k = 0; k < joints.size(); ++k) {
       const YAML::Node j = joints[k];
+      check_keys(
+          j, {"name", "link", "type", "a", "alpha", "d", "theta", "limits", "inertial", "drive"},
+          "a joint");
       Joint joint;
       joint.name = j["name"] ? j["name"].as<std::string>() : "joint" + std::to_string(k + 1);
       const std::string link =
@@ -216,6 +244,7 @@ class Loader {
 
     if (const YAML::Node frames = root["frames"]) {
       for (const YAML::Node& f : frames) {
+        check_keys(f, {"name", "parent", "dh", "xyz", "rpy"}, "a frame");
         if (!f["name"] || !f["parent"]) fail(f, "a frame needs 'name' and 'parent'");
         const std::string parent = f["parent"].as<std::string>();
         const int pid = model.find_frame(parent);

@@ -92,6 +92,10 @@ joints:
         0);
   CHECK(msg("convention: modified\njoints: [{a: one}]\n").find("cannot read 'one'") !=
         std::string::npos);
+  CHECK(msg("convention: modified\njoints: [{a: 1, alpah: 2}]\n") ==
+        "robot.yaml:2:17: unknown key 'alpah' in a joint (expected one of: name, link, type, a, "
+        "alpha, "
+        "d, theta, limits, inertial, drive)");
   CHECK(msg("convention: modified\njoints: [{type: helical}]\n")
             .find("type must be revolute or prismatic") != std::string::npos);
   CHECK(msg("convention: modified\njoints: [{inertial: {mass: 1, inertia: [1, 2]}}]\n")
