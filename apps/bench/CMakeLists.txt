@@ -23,3 +23,14 @@ add_executable(ganglion-bench-latency latency_vs_cyclictest.cpp)
 target_link_libraries(ganglion-bench-latency PRIVATE
   ganglion::runtime ganglion::sim_components ganglion::controllers_components)
 ganglion_strict_warnings(ganglion-bench-latency)
+
+# Kinematics: ganglion vs Orocos KDL (a benchmark peer only; never linked by the library).
+find_package(orocos_kdl REQUIRED)
+ganglion_add_benchmark(NAME ganglion-bench-kinematics
+  SOURCES kinematics_bench.cpp
+  LIBS ganglion::robotics ${orocos_kdl_LIBRARIES})
+target_include_directories(ganglion-bench-kinematics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+# The KDL Panda chain is shared with the oracle tests, so both use the same model.
+target_include_directories(ganglion-bench-kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests/robotics/kinematics)
+target_compile_definitions(ganglion-bench-kinematics PRIVATE
+  GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
