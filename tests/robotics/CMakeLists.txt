@@ -1,1 +1,2 @@
 # Robotics test suites: one subdirectory per area of core/robotics.
+add_subdirectory(trajectory)

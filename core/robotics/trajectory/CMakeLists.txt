@@ -1,0 +1,8 @@
+# Trajectories: polynomials, via-point splines, trapezoid/LSPB, the online
+# jerk-limited generator and Cartesian paths.
+target_sources(ganglion_robotics PRIVATE
+  cubic_polynomial.cpp
+  quintic_polynomial.cpp
+  cubic_spline.cpp
+  lspb.cpp
+  trapezoidal_profile.cpp)

@@ -1,0 +1,7 @@
+# Trajectory suites.
+ganglion_add_test(NAME robotics_trajectory_polynomial_test
+  SOURCES polynomial_test.cpp LIBS ganglion::robotics LABELS robotics)
+ganglion_add_test(NAME robotics_trajectory_cubic_spline_test
+  SOURCES cubic_spline_test.cpp LIBS ganglion::robotics LABELS robotics)
+ganglion_add_test(NAME robotics_trajectory_trapezoidal_profile_test
+  SOURCES trapezoidal_profile_test.cpp LIBS ganglion::robotics LABELS robotics)
