@@ -5,4 +5,6 @@ target_sources(ganglion_robotics PRIVATE
   quintic_polynomial.cpp
   cubic_spline.cpp
   lspb.cpp
-  trapezoidal_profile.cpp)
+  trapezoidal_profile.cpp
+  profile.cpp
+  profile_solver.cpp)
