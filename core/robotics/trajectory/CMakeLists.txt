@@ -7,4 +7,5 @@ target_sources(ganglion_robotics PRIVATE
   lspb.cpp
   trapezoidal_profile.cpp
   profile.cpp
-  profile_solver.cpp)
+  profile_solver.cpp
+  axis_planner.cpp)

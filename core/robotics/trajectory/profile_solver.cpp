@@ -10,7 +10,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Grid resolution of the feasible-duration search over [Tv, Tc].
-constexpr int kGrid = 16;
+constexpr int kGrid = 24;
 
 // Relative tolerance on accelerations when choosing the extremal shape.
 constexpr double kShapeTol = 1e-9;
@@ -121,6 +121,16 @@ Transfer velocity_transfer(double v0, double a0, double v1, double a1, double am
   const double dv = v1 - v0;
   const double dv_direct = 0.5 * (a0 + a1) * std::abs(a1 - a0) / J;
   Transfer tr;
+  // At dv = dv_direct the minimum time jumps (just above it an up-down shape
+  // needs a peak beyond |a0|, see velocity_feasible_durations), so a state
+  // that is a direct ramp up to rounding must be treated as exactly one:
+  // otherwise re-planning at the end of a trajectory would find the jump.
+  if (std::abs(dv - dv_direct) <= 1e-12 * (1.0 + std::abs(v0) + std::abs(v1))) {
+    tr.t[0] = std::abs(a1 - a0) / J;
+    tr.j[0] = a1 >= a0 ? J : -J;
+    tr.duration = tr.t[0];
+    return tr;
+  }
   if (dv >= dv_direct) {
     const double ap = std::sqrt(std::max(0.0, 0.5 * (2.0 * J * dv + a0 * a0 + a1 * a1)));
     if (ap <= amax) {
@@ -154,6 +164,15 @@ Transfer velocity_transfer(double v0, double a0, double v1, double a1, double am
 bool max_displacement_profile(double T, const AxisState& s, double vf, double af,
                               const AxisLimits& l, Profile& out) {
   const double J = l.jmax;
+  // At the minimum transfer time the profile is unique: the transfer itself
+  // (the three-ramp formulas degenerate there, S -> 0).
+  const Transfer fastest = velocity_transfer(s.v, s.a, vf, af, l.amax, l.amin, J);
+  if (T <= fastest.duration * (1.0 + 1e-12) + 1e-12) {
+    if (T < fastest.duration * (1.0 - 1e-9) - 1e-12) return false;
+    out.reset(s.p, s.v, s.a);
+    push_transfer(out, fastest);
+    return true;
+  }
   const Shape sh = maximiser_shape(T, s.a, vf - s.v, af, l);
   if (!(sh.violation <= kShapeTol * (l.amax - l.amin))) return false;
   const double a_hi = std::clamp(std::max(sh.a_hi, s.a), l.amin, l.amax);
@@ -198,9 +217,104 @@ bool FeasibleDurations::contains(double T, double tol) const {
   return false;
 }
 
+namespace {
+
+// Sorted disjoint intervals, the last one possibly unbounded.
+struct IntervalList {
+  static constexpr int kMax = FeasibleDurations::kMaxIntervals;
+  int count = 0;
+  double lo[kMax] = {}, hi[kMax] = {};
+  void open(double t) {
+    if (count == kMax) return;
+    lo[count] = t;
+    hi[count] = kInf;
+    ++count;
+  }
+  void close(double t) {
+    if (count > 0) hi[count - 1] = t;
+  }
+};
+
+// {T in [Tv, inf) : fun(T) >= 0} for a continuous fun that is linear with
+// slope > 0 beyond Tc, from its values on the grid (values[k] at times[k],
+// k = 0..m, times[m] = Tc): every sign change is refined by a bracketed root
+// of fun itself, and the linear tail is solved exactly (unbounded) or the
+// set is closed at times[m] (bounded). At the ends, where the extremal
+// profiles coincide, fun >= -tol counts as non-negative.
+template <typename F>
+IntervalList sign_intervals(F&& fun, const double* times, const double* values, int m,
+                            double slope, double tol, bool unbounded) {
+  IntervalList out;
+  bool in_prev = values[0] >= -tol;
+  if (in_prev) out.open(times[0]);
+  for (int k = 1; k <= m; ++k) {
+    // The closed end of a bounded interval is, like Tv, a duration where the
+    // extremal profiles coincide: allow the same tolerance there.
+    const bool in = values[k] >= (k == m && !unbounded ? -tol : 0.0);
+    if (in != in_prev) {
+      const double t0 = times[k - 1], t1 = times[k];
+      if (in) {
+        out.open(values[k - 1] >= 0.0 ? t0 : bracketed_root(fun, t0, t1, values[k - 1], values[k]));
+      } else if (values[k - 1] > 0.0) {
+        auto neg = [&](double T) { return -fun(T); };
+        out.close(bracketed_root(neg, t0, t1, -values[k - 1], -values[k]));
+      } else {
+        out.close(t0);
+      }
+    }
+    in_prev = in;
+  }
+  if (!unbounded) {
+    out.close(times[m]);
+  } else if (!in_prev && std::isfinite(values[m])) {
+    out.open(times[m] - values[m] / slope);
+  }
+  return out;
+}
+
+// Appends {T in [a, b] : f(T) >= 0 and g(T) >= 0} to `out`, for f, g
+// continuous on [a, b]; b = +inf means f, g are linear with slopes sf, sg > 0
+// beyond Tc (see the file comment). Both are sampled on a grid over [a, b]
+// (or [a, Tc]) that is quadratically denser near a, each one's own sign
+// changes are refined (each varies slowly even where the window between
+// them is narrow), and the two sets are intersected.
+template <typename F, typename G>
+void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double sf, double sg,
+                    double tol, FeasibleDurations& out) {
+  const bool unbounded = std::isinf(b);
+  const double end = unbounded ? std::max(a, Tc) : b;
+  double times[kGrid + 1], fv[kGrid + 1], gv[kGrid + 1];
+  int m = 0;
+  times[0] = a;
+  if (end > a) {
+    m = kGrid;
+    for (int k = 1; k <= kGrid; ++k) {
+      const double x = static_cast<double>(k) / kGrid;
+      times[k] = k == kGrid ? end : a + (end - a) * x * x;
+    }
+  }
+  for (int k = 0; k <= m; ++k) {
+    fv[k] = f(times[k]);
+    gv[k] = g(times[k]);
+  }
+  const IntervalList fs = sign_intervals(f, times, fv, m, sf, tol, unbounded);
+  const IntervalList gs = sign_intervals(g, times, gv, m, sg, tol, unbounded);
+  int i = 0, j = 0;
+  while (i < fs.count && j < gs.count && out.count < FeasibleDurations::kMaxIntervals) {
+    const double lo = std::max(fs.lo[i], gs.lo[j]), hi = std::min(fs.hi[i], gs.hi[j]);
+    if (lo <= hi) {
+      out.lo[out.count] = lo;
+      out.hi[out.count] = hi;
+      ++out.count;
+    }
+    (fs.hi[i] < gs.hi[j] ? i : j)++;
+  }
+}
+
+}  // namespace
+
 bool feasible_durations(const AxisState& s, const AxisState& target, const AxisLimits& l,
                         FeasibleDurations& out) {
-  out.count = 0;
   const double J = l.jmax;
   const double D = target.p - s.p;
   const double Tv = velocity_transfer(s.v, s.a, target.v, target.a, l.amax, l.amin, J).duration;
@@ -209,9 +323,9 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   const double cap_lo = velocity_transfer(s.v, s.a, l.vmin, 0.0, l.amax, l.amin, J).duration +
                         velocity_transfer(l.vmin, 0.0, target.v, target.a, l.amax, l.amin, J).duration;
   const double Tc = std::max({Tv, cap_hi, cap_lo});
-  const double ptol = 1e-12 * (1.0 + std::abs(D) + std::abs(s.v) * Tc);
+  const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
 
-  // h(T) >= 0 iff T is feasible; f and g are its two halves.
+  // f(T) = Pmax(T) - D and g(T) = D - Pmin(T).
   Profile prof;
   auto f = [&](double T) {
     if (!max_displacement_profile(T, s, target.v, target.a, l, prof)) return -kInf;
@@ -221,49 +335,41 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
     if (!min_displacement_profile(T, s, target.v, target.a, l, prof)) return -kInf;
     return target.p - prof.p[prof.n];
   };
-  auto h = [&](double T) { return std::min(f(T), g(T)) + ptol; };
-
-  auto open = [&](double T) {
-    if (out.count == FeasibleDurations::kMaxIntervals) return;
-    out.lo[out.count] = T;
-    out.hi[out.count] = kInf;
-    ++out.count;
-  };
-  auto close = [&](double T) {
-    if (out.count > 0) out.hi[out.count - 1] = T;
-  };
-
-  double t_prev = Tv, h_prev = h(Tv);
-  if (h_prev >= 0.0) open(Tv);
-  if (Tc > Tv) {
-    for (int k = 1; k <= kGrid; ++k) {
-      const double t = k == kGrid ? Tc : Tv + (Tc - Tv) * k / kGrid;
-      const double ht = h(t);
-      if ((h_prev >= 0.0) != (ht >= 0.0)) {
-        if (ht >= 0.0) {
-          open(bracketed_root(h, t_prev, t, h_prev, ht));
-        } else {
-          auto neg = [&](double T) { return -h(T); };
-          close(bracketed_root(neg, t_prev, t, -h_prev, -ht));
-        }
-      }
-      t_prev = t;
-      h_prev = ht;
-    }
+  // The extremal profiles exist only where (vf, af) is reachable at all:
+  // scan f and g separately on each of those intervals.
+  FeasibleDurations reach;
+  out.count = 0;
+  if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
+  for (int k = 0; k < reach.count; ++k) {
+    scan_intervals(f, g, reach.lo[k], reach.hi[k], Tc, l.vmax, -l.vmin, ptol, out);
   }
-  // Linear tail: beyond Tc, f grows with slope vmax and g with slope -vmin.
-  if (h_prev < 0.0) {
-    const double fc = f(Tc), gc = g(Tc);
-    double T = Tc;
-    if (fc + ptol < 0.0) T = std::max(T, Tc - fc / l.vmax);
-    if (gc + ptol < 0.0) T = std::max(T, Tc + gc / l.vmin);
-    if (!std::isfinite(T)) return false;
-    open(T);
-  } else if (out.count == 0) {
-    open(Tv);
-  }
-  out.hi[out.count - 1] = kInf;
-  return true;
+  return out.count > 0 && std::isinf(out.hi[out.count - 1]);
+}
+
+bool velocity_feasible_durations(const AxisState& s, double vf, double af, const AxisLimits& l,
+                                 FeasibleDurations& out) {
+  // Largest and smallest velocity change in T: two ramps meeting at
+  // (a0 + af +- J T) / 2, clipped to a plateau at amax or amin.
+  const double J = l.jmax, a0 = s.a, dv = vf - s.v;
+  auto dv_max = [&](double T) {
+    const double ap = 0.5 * (a0 + af + J * T);
+    if (ap <= l.amax) return (2.0 * ap * ap - a0 * a0 - af * af) / (2.0 * J);
+    const double hold = T - (2.0 * l.amax - a0 - af) / J;
+    return (2.0 * l.amax * l.amax - a0 * a0 - af * af) / (2.0 * J) + l.amax * hold;
+  };
+  auto dv_min = [&](double T) {
+    const double ap = 0.5 * (a0 + af - J * T);
+    if (ap >= l.amin) return (a0 * a0 + af * af - 2.0 * ap * ap) / (2.0 * J);
+    const double hold = T - (a0 + af - 2.0 * l.amin) / J;
+    return (a0 * a0 + af * af - 2.0 * l.amin * l.amin) / (2.0 * J) + l.amin * hold;
+  };
+  const double Tv = velocity_transfer(s.v, a0, vf, af, l.amax, l.amin, J).duration;
+  const double Tc = std::max({Tv, (2.0 * l.amax - a0 - af) / J, (a0 + af - 2.0 * l.amin) / J});
+  auto f = [&](double T) { return dv_max(T) - dv; };
+  auto g = [&](double T) { return dv - dv_min(T); };
+  out.count = 0;
+  scan_intervals(f, g, Tv, kInf, Tc, l.amax, -l.amin, 1e-12 * (1.0 + std::abs(dv)), out);
+  return out.count > 0 && std::isinf(out.hi[out.count - 1]);
 }
 
 ScalarSample AxisMotion::at(double t) const {

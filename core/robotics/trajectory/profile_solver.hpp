@@ -47,18 +47,28 @@
 /// intervals. Once both extremal profiles cruise at their velocity limits
 /// (T >= Tc), Pmax grows with slope vmax > 0 and Pmin falls with slope
 /// vmin < 0, so h is increasing and every longer T is feasible.
-/// feasible_durations() samples h on a uniform grid over [Tv, Tc], refines
-/// every sign change by bracketed root finding (Illinois), and solves the
-/// linear tail exactly. The result is a list of intervals
+/// feasible_durations() samples f = Pmax - D and g = D - Pmin on a grid over
+/// [Tv, Tc] (quadratically denser near Tv, where the narrow features are),
+/// refines the sign changes of each of f and g separately by bracketed root
+/// finding (Illinois), solves their linear tails exactly, and intersects the
+/// two sets. Treating f and g separately matters: each varies slowly, but
+/// the window where both are non-negative can be far narrower than the grid
+/// (a DoF that must arrive exactly between "not far enough" and "already
+/// overshooting"). The result is a list of intervals
 /// [lo_0, hi_0], ..., [lo_k, +inf); lo_0 is the minimum duration and the
-/// gaps between intervals are the blocked durations. A blocked interval
-/// narrower than the grid spacing can be missed; the synchroniser verifies
-/// every DoF at the chosen duration and moves on if one fails.
+/// gaps between intervals are the blocked durations. Durations for which no
+/// profile reaches (vf, af) at all count as blocked too (f = g = -inf). A
+/// sign change of f or g inside one grid cell and back can be missed; the
+/// synchroniser verifies every DoF at the chosen duration and moves on if
+/// one fails.
 ///
-/// Velocity control (no position target) needs only the velocity transfer:
-/// the minimum time is the bang-bang transfer, and a longer duration T uses
-/// ramp -> hold at a lower acceleration a_p -> ramp, with a_p found by
-/// bisection (the velocity change is increasing in a_p).
+/// Velocity control (no position target) is the same construction one
+/// order lower: for a duration T the velocity changes that end on af form
+/// the interval [dv_min(T), dv_max(T)] of the two-ramp profiles meeting at
+/// (a0 + af -+ J T) / 2 (clipped to plateaus at amin, amax); its feasible
+/// durations can have a blocked gap too. A feasible T is realised by
+/// ramp -> hold at a_p -> ramp, with a_p found by bisection (the velocity
+/// change is increasing in a_p, and the family spans [dv_min, dv_max]).
 
 #include "robotics/trajectory/profile.hpp"
 
@@ -138,6 +148,13 @@ struct AxisMotion {
 /// below the minimum transfer time.
 double fixed_duration_motion(double T, const AxisState& start, const AxisState& target,
                              const AxisLimits& lim, AxisMotion& out);
+
+/// Velocity interface: durations at which (vf, af) can be reached. Not a
+/// ray either: with a0 and af both large and positive and a small velocity
+/// change, a medium duration forces the acceleration to dip, which adds
+/// velocity, until the dip can go negative.
+bool velocity_feasible_durations(const AxisState& start, double vf, double af,
+                                 const AxisLimits& lim, FeasibleDurations& out);
 
 /// Velocity interface: a profile of duration T >= the minimum transfer time
 /// from `start` to (vf, af). False if T is too short.

@@ -1,0 +1,313 @@
+// The online jerk-limited generator: every valid problem of the benchmark's
+// distribution (and an asymmetric-limit variant) plans, stays within its
+// limits when sampled densely, starts on the current state and ends on the
+// target; synchronised DoFs end together at the slowest DoF's earliest time;
+// the velocity interface, minimum duration, phase synchronisation, result
+// codes, re-planning every cycle and allocation-free updates.
+#include <doctest/doctest.h>
+
+#include "otg_test_support.hpp"
+#include "support/alloc_counter.hpp"
+#include "support/test_options.hpp"
+
+using namespace otg_test;
+
+namespace {
+
+// Minimum duration of DoF i alone (a one-DoF problem of its own).
+double single_dof_duration(const InputParameter<>& in, int i, Result& r) {
+  InputParameter<1> one;
+  one.current_position[0] = in.current_position[i];
+  one.current_velocity[0] = in.current_velocity[i];
+  one.current_acceleration[0] = in.current_acceleration[i];
+  one.target_position[0] = in.target_position[i];
+  one.target_velocity[0] = in.target_velocity[i];
+  one.target_acceleration[0] = in.target_acceleration[i];
+  one.max_velocity[0] = in.max_velocity[i];
+  one.max_acceleration[0] = in.max_acceleration[i];
+  one.max_jerk[0] = in.max_jerk[i];
+  if (in.min_velocity) one.min_velocity = InputParameter<1>::Vector::Constant((*in.min_velocity)[i]);
+  if (in.min_acceleration) {
+    one.min_acceleration = InputParameter<1>::Vector::Constant((*in.min_acceleration)[i]);
+  }
+  one.control_interface = in.control_interface;
+  JerkLimitedOtg<1> otg;
+  Trajectory<1> t;
+  r = otg.calculate(one, t);
+  return t.duration();
+}
+
+void run_random_suite(std::uint64_t seed, std::uint64_t count, bool full_state, bool asymmetric,
+                      int samples) {
+  Rng rng(seed);
+  JerkLimitedOtg<> otg;
+  Trajectory<> traj;
+  InputParameter<> in;
+  CheckStats st;
+  std::uint64_t working = 0, later_than_slowest = 0;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    const int n = 1 + static_cast<int>(k % 7);
+    random_problem(rng, n, in, full_state, asymmetric);
+    const Result r = otg.calculate(in, traj);
+    if (r != Result::kWorking) {
+      CHECK(r == Result::kWorking);
+      continue;
+    }
+    ++working;
+    check_trajectory(in, traj, samples, st);
+    // Synchronised: every DoF ends at the common duration (checked above),
+    // which is never earlier than any DoF's own minimum and, when larger than
+    // all of them, is so because the slowest time is blocked for some DoF.
+    if (k % 16 == 0) {
+      double slowest = 0;
+      for (int i = 0; i < n; ++i) {
+        Result ri;
+        slowest = std::max(slowest, single_dof_duration(in, i, ri));
+        CHECK(ri == Result::kWorking);
+      }
+      CHECK(traj.duration() >= slowest * (1 - 1e-12));
+      if (traj.duration() > slowest * (1 + 1e-9) + 1e-12) ++later_than_slowest;
+    }
+  }
+  MESSAGE("problems: " << count << ", working: " << working
+                       << ", synchronised later than the slowest DoF (blocked): "
+                       << later_than_slowest << ", worst final position error: "
+                       << st.worst_position << ", worst state error: " << st.worst_state
+                       << ", worst limit excess: " << st.worst_limit);
+  CHECK(working == count);
+  CHECK(st.worst_position <= 1e-8);
+  CHECK(st.worst_state <= 1e-8);
+  CHECK(st.worst_limit <= 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("random full-state problems all plan, within limits, ending on target") {
+  run_random_suite(ganglion::test::options().seed, ganglion::test::count_or(200000), true, false,
+                   64);
+}
+
+TEST_CASE("random rest-to-rest problems all plan") {
+  run_random_suite(ganglion::test::options().seed + 1, ganglion::test::count_or(50000) / 2 + 1,
+                   false, false, 64);
+}
+
+TEST_CASE("random problems with asymmetric limits all plan") {
+  run_random_suite(ganglion::test::options().seed + 2, ganglion::test::count_or(100000) / 2 + 1,
+                   true, true, 64);
+}
+
+TEST_CASE("densely sampled: limits hold between the samples too") {
+  run_random_suite(ganglion::test::options().seed + 3, ganglion::test::count_or(2000) / 100 + 200,
+                   true, true, 20000);
+}
+
+TEST_CASE("velocity interface reaches the target velocity and acceleration together") {
+  Rng rng(ganglion::test::options().seed + 4);
+  JerkLimitedOtg<> otg;
+  Trajectory<> traj;
+  InputParameter<> in;
+  CheckStats st;
+  const auto count = ganglion::test::count_or(20000) / 4 + 1;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    const int n = 1 + static_cast<int>(k % 7);
+    random_problem(rng, n, in, true, k % 2 == 1);
+    in.control_interface = ControlInterface::kVelocity;
+    REQUIRE(otg.calculate(in, traj) == Result::kWorking);
+    check_trajectory(in, traj, 200, st, false);
+    double slowest = 0;
+    for (int i = 0; i < n; ++i) {
+      Result r;
+      slowest = std::max(slowest, single_dof_duration(in, i, r));
+    }
+    // Later than the slowest DoF only if that time is blocked for another.
+    CHECK(traj.duration() >= slowest * (1 - 1e-12));
+  }
+  CHECK(st.worst_state <= 1e-8);
+  CHECK(st.worst_limit <= 1e-9);
+}
+
+TEST_CASE("minimum duration stretches the trajectory") {
+  Rng rng(ganglion::test::options().seed + 5);
+  JerkLimitedOtg<> otg;
+  Trajectory<> traj;
+  InputParameter<> in;
+  CheckStats st;
+  for (int k = 0; k < 2000; ++k) {
+    random_problem(rng, 1 + k % 7, in, true, false);
+    in.minimum_duration = 0.0;
+    REQUIRE(otg.calculate(in, traj) == Result::kWorking);
+    in.minimum_duration = traj.duration() * (1.0 + 2.0 * rng.u());
+    REQUIRE(otg.calculate(in, traj) == Result::kWorking);
+    CHECK(traj.duration() >= in.minimum_duration * (1 - 1e-12));
+    check_trajectory(in, traj, 200, st);
+  }
+  CHECK(st.worst_position <= 1e-8);
+  CHECK(st.worst_state <= 1e-8);
+  CHECK(st.worst_limit <= 1e-9);
+}
+
+TEST_CASE("phase synchronisation moves collinear problems on a straight line") {
+  JerkLimitedOtg<3> otg;
+  Trajectory<3> traj;
+  InputParameter<3> in;
+  in.current_position << 0.0, 1.0, -1.0;
+  in.target_position << 1.0, 3.0, -1.5;  // direction (1, 2, -0.5)
+  in.current_velocity << 0.1, 0.2, -0.05;
+  in.target_velocity << 0.0, 0.0, 0.0;
+  in.max_velocity << 1.0, 3.0, 1.0;
+  in.max_acceleration << 1.0, 3.0, 1.0;
+  in.max_jerk << 2.0, 5.0, 2.0;
+  in.synchronization = Synchronization::kPhase;
+  REQUIRE(otg.calculate(in, traj) == Result::kWorking);
+  CHECK((traj.phase_synchronized(0) || traj.phase_synchronized(1)));
+  CheckStats st;
+  check_trajectory(in, traj, 5000, st);
+  CHECK(st.worst_position <= 1e-8);
+  CHECK(st.worst_limit <= 1e-9);
+  const Eigen::Vector3d d(1.0, 2.0, -0.5);
+  InputParameter<3>::Vector p, v, a;
+  for (int k = 0; k <= 100; ++k) {
+    traj.at_time(traj.duration() * k / 100.0, p, v, a);
+    const Eigen::Vector3d off = p - in.current_position;
+    CHECK((off - off.dot(d) / d.squaredNorm() * d).norm() < 1e-10);
+  }
+  // Not collinear: time synchronisation only.
+  in.current_velocity << 0.1, -0.2, 0.0;
+  REQUIRE(otg.calculate(in, traj) == Result::kWorking);
+  CHECK(!traj.phase_synchronized(0));
+  CHECK(!traj.phase_synchronized(1));
+  CHECK(!traj.phase_synchronized(2));
+}
+
+TEST_CASE("no synchronisation: each DoF takes its own minimum time") {
+  Rng rng(ganglion::test::options().seed + 6);
+  JerkLimitedOtg<> otg;
+  Trajectory<> traj;
+  InputParameter<> in;
+  for (int k = 0; k < 500; ++k) {
+    random_problem(rng, 2 + k % 6, in, true, false);
+    in.synchronization = Synchronization::kNone;
+    REQUIRE(otg.calculate(in, traj) == Result::kWorking);
+    double slowest = 0;
+    for (int i = 0; i < in.dofs(); ++i) {
+      Result r;
+      const double Ti = single_dof_duration(in, i, r);
+      slowest = std::max(slowest, Ti);
+      const ScalarSample s = traj.at_time(i, Ti);
+      CHECK(std::abs(s.position - in.target_position[i]) < 1e-8);
+      CHECK(std::abs(s.velocity - in.target_velocity[i]) < 1e-8);
+    }
+    CHECK(std::abs(traj.duration() - slowest) < 1e-12 * (1 + slowest));
+  }
+}
+
+TEST_CASE("invalid and unreachable inputs return error codes") {
+  JerkLimitedOtg<> otg;
+  Trajectory<> traj;
+  InputParameter<> in(2);
+  in.max_velocity << 1, 1;
+  in.max_acceleration << 1, 1;
+  in.max_jerk << 1, 1;
+  in.target_position << 1, 2;
+  CHECK(otg.calculate(in, traj) == Result::kWorking);
+  InputParameter<> bad = in;
+  bad.max_jerk[1] = 0;
+  CHECK(otg.calculate(bad, traj) == Result::kErrorInvalidInput);
+  bad = in;
+  bad.target_position[0] = std::nan("");
+  CHECK(otg.calculate(bad, traj) == Result::kErrorInvalidInput);
+  bad = in;
+  bad.target_velocity[0] = 2.0;  // beyond vmax
+  CHECK(otg.calculate(bad, traj) == Result::kErrorInvalidInput);
+  bad = in;
+  bad.current_velocity[0] = 0.9;
+  bad.current_acceleration[0] = 0.9;  // 0.9 + 0.81/2 > 1: must overshoot vmax
+  CHECK(otg.calculate(bad, traj) == Result::kErrorUnreachable);
+  bad = in;
+  bad.min_velocity = InputParameter<>::Vector::Constant(2, 0.5);  // min must be negative
+  CHECK(otg.calculate(bad, traj) == Result::kErrorInvalidInput);
+  bad = in;
+  bad.max_velocity.resize(1);
+  CHECK(otg.calculate(bad, traj) == Result::kErrorInvalidInput);
+  bad = in;
+  bad.max_velocity << 1e-6, 1;  // 1 / 1e-6 s > kMaxDuration
+  CHECK(otg.calculate(bad, traj) == Result::kErrorTrajectoryDuration);
+}
+
+TEST_CASE("re-planning every 1 ms while following its own output reproduces the one-shot plan") {
+  Rng rng(ganglion::test::options().seed + 8);
+  const int problems = static_cast<int>(ganglion::test::count_or(200) / 10 + 20);
+  double worst = 0, worst_end = 0;
+  for (int k = 0; k < problems; ++k) {
+    // One DoF (time-optimal), or several collinear DoFs under phase sync.
+    const int n = k % 2 == 0 ? 1 : 3;
+    InputParameter<> in;
+    random_problem(rng, 1, in, true, false);
+    if (n == 3) {
+      InputParameter<> base = in;
+      in.resize(3);
+      const double scale[3] = {1.0, -0.5, 0.25};
+      for (int i = 0; i < 3; ++i) {
+        in.current_position[i] = 0.3 * i + scale[i] * base.current_position[0];
+        in.target_position[i] = 0.3 * i + scale[i] * base.target_position[0];
+        in.current_velocity[i] = scale[i] * base.current_velocity[0];
+        in.current_acceleration[i] = scale[i] * base.current_acceleration[0];
+        in.target_velocity[i] = scale[i] * base.target_velocity[0];
+        in.target_acceleration[i] = scale[i] * base.target_acceleration[0];
+        in.max_velocity[i] = base.max_velocity[0];
+        in.max_acceleration[i] = base.max_acceleration[0];
+        in.max_jerk[i] = base.max_jerk[0];
+      }
+      in.synchronization = Synchronization::kPhase;
+    }
+    JerkLimitedOtg<> otg(0.001);
+    Trajectory<> once;
+    REQUIRE(otg.calculate(in, once) == Result::kWorking);
+    OutputParameter<> out;
+    InputParameter<>::Vector p, v, a;
+    int cycles = 0;
+    Result r = Result::kWorking;
+    while ((r = otg.update(in, out)) == Result::kWorking && cycles < 2000000) {
+      CHECK(out.new_calculation);
+      ++cycles;
+      once.at_time(0.001 * cycles, p, v, a);
+      worst = std::max(worst, (out.new_position - p).cwiseAbs().maxCoeff());
+      out.pass_to_input(in);
+    }
+    REQUIRE(r == Result::kFinished);
+    // The one-shot plan ends within the cycle the re-planned one finishes in.
+    CHECK(std::abs(0.001 * (cycles + 1) - once.duration()) <= 0.001 + 1e-9);
+    // The last plan ends on target (the final output lies past its end).
+    out.trajectory.at_time(out.trajectory.duration(), p, v, a);
+    worst_end = std::max(worst_end, (p - in.target_position).cwiseAbs().maxCoeff());
+  }
+  MESSAGE("re-planned vs one-shot, worst position difference: " << worst);
+  CHECK(worst < 1e-8);
+  CHECK(worst_end < 1e-8);
+}
+
+TEST_CASE("update() allocates nothing") {
+  if (!ganglion::test::allocation_counting_available()) {
+    MESSAGE("allocation counting is unavailable in sanitizer builds");
+    return;
+  }
+  Rng rng(ganglion::test::options().seed + 9);
+  InputParameter<> in;
+  random_problem(rng, 7, in, true, true);
+  JerkLimitedOtg<> otg;
+  OutputParameter<> out;
+  JerkLimitedOtg<7> otg7;
+  InputParameter<7> in7;
+  random_problem(rng, 7, in7, true, false);
+  OutputParameter<7> out7;
+  ganglion::test::AllocationGuard guard;
+  for (int k = 0; k < 200; ++k) {
+    if (is_error(otg.update(in, out))) break;
+    out.pass_to_input(in);
+    if (k == 100) in.target_position[3] += 0.5;  // a target change on the fly
+    if (is_error(otg7.update(in7, out7))) break;
+    out7.pass_to_input(in7);
+  }
+  CHECK(guard.count() == 0);
+}
