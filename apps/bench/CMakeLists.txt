@@ -14,3 +14,5 @@ function(ganglion_add_benchmark)
   target_link_libraries(${B_NAME} PRIVATE ganglion_bench_support ${B_LIBS})
   ganglion_strict_warnings(${B_NAME})
 endfunction()
+
+ganglion_add_benchmark(NAME trajectory_bench SOURCES trajectory_bench.cpp LIBS ganglion::robotics)

@@ -89,15 +89,20 @@ Shape maximiser_shape(double T, double a0, double dv, double af, const AxisLimit
 }
 
 // Bracketed root of a continuous function with F(lo) < 0 <= F(hi) by the
-// Illinois variant of regula falsi (bisection when it stalls).
+// Illinois variant of regula falsi (bisection where a value is infinite).
+// Stops once |F| <= ftol or the bracket is at rounding level.
 template <typename F>
-double bracketed_root(F&& fun, double lo, double hi, double flo, double fhi) {
+double bracketed_root(F&& fun, double lo, double hi, double flo, double fhi, double ftol) {
   int side = 0;
-  for (int it = 0; it < 80; ++it) {
+  for (int it = 0; it < 100; ++it) {
     if (hi - lo <= 1e-15 * (1.0 + hi)) break;
-    double x = (lo * fhi - hi * flo) / (fhi - flo);
-    if (!(x > lo && x < hi) || (it % 4) == 3) x = 0.5 * (lo + hi);
+    double x = 0.5 * (lo + hi);
+    if (std::isfinite(flo) && std::isfinite(fhi)) {
+      const double xs = hi - fhi * (hi - lo) / (fhi - flo);
+      if (xs > lo && xs < hi) x = xs;
+    }
     const double fx = fun(x);
+    if (std::abs(fx) <= ftol) return x;
     if (fx >= 0.0) {
       hi = x;
       fhi = fx;
@@ -161,19 +166,40 @@ Transfer velocity_transfer(double v0, double a0, double v1, double a1, double am
   return tr;
 }
 
-bool max_displacement_profile(double T, const AxisState& s, double vf, double af,
-                              const AxisLimits& l, Profile& out) {
-  const double J = l.jmax;
+namespace {
+
+// A maximiser problem with its duration-independent transfers precomputed.
+struct MaxContext {
+  AxisState s;
+  double vf, af;
+  AxisLimits l;
+  Transfer fastest;  // (v0, a0) -> (vf, af): the minimum transfer
+  Transfer up;       // (v0, a0) -> (vmax, 0)
+  Transfer down;     // (vmax, 0) -> (vf, af)
+  MaxContext(const AxisState& s_, double vf_, double af_, const AxisLimits& l_)
+      : s(s_), vf(vf_), af(af_), l(l_),
+        fastest(velocity_transfer(s.v, s.a, vf, af, l.amax, l.amin, l.jmax)),
+        up(velocity_transfer(s.v, s.a, l.vmax, 0.0, l.amax, l.amin, l.jmax)),
+        down(velocity_transfer(l.vmax, 0.0, vf, af, l.amax, l.amin, l.jmax)) {}
+  // The mirror image: negated states, swapped and negated limits.
+  static MaxContext mirrored(const AxisState& s, double vf, double af, const AxisLimits& l) {
+    return MaxContext(AxisState{-s.p, -s.v, -s.a}, -vf, -af, mirror(l));
+  }
+};
+
+bool max_profile(const MaxContext& c, double T, Profile& out) {
+  const AxisState& s = c.s;
+  const AxisLimits& l = c.l;
+  const double J = l.jmax, af = c.af;
   // At the minimum transfer time the profile is unique: the transfer itself
   // (the three-ramp formulas degenerate there, S -> 0).
-  const Transfer fastest = velocity_transfer(s.v, s.a, vf, af, l.amax, l.amin, J);
-  if (T <= fastest.duration * (1.0 + 1e-12) + 1e-12) {
-    if (T < fastest.duration * (1.0 - 1e-9) - 1e-12) return false;
+  if (T <= c.fastest.duration * (1.0 + 1e-12) + 1e-12) {
+    if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-12) return false;
     out.reset(s.p, s.v, s.a);
-    push_transfer(out, fastest);
+    push_transfer(out, c.fastest);
     return true;
   }
-  const Shape sh = maximiser_shape(T, s.a, vf - s.v, af, l);
+  const Shape sh = maximiser_shape(T, s.a, c.vf - s.v, af, l);
   if (!(sh.violation <= kShapeTol * (l.amax - l.amin))) return false;
   const double a_hi = std::clamp(std::max(sh.a_hi, s.a), l.amin, l.amax);
   const double a_lo = std::clamp(std::min(sh.a_lo, af), l.amin, a_hi);
@@ -183,28 +209,32 @@ bool max_displacement_profile(double T, const AxisState& s, double vf, double af
   out.push((a_hi - a_lo) / J, -J);
   out.push(sh.t6, 0.0);
   out.push((af - a_lo) / J, J);
-  double vlo, vhi;
-  out.velocity_range(vlo, vhi);
+  // The velocity peak is where the falling ramp (segment 2) crosses a = 0.
+  double vhi = std::max(out.v[0], out.v[out.n]);
+  if (a_hi > 0.0 && a_lo < 0.0) vhi = std::max(vhi, out.v[2] + 0.5 * a_hi * a_hi / J);
   if (vhi <= l.vmax + 1e-12 * (1.0 + l.vmax)) return true;
 
   // The peak exceeds vmax: reach (vmax, 0) in minimum time, cruise, leave late.
-  const Transfer up = velocity_transfer(s.v, s.a, l.vmax, 0.0, l.amax, l.amin, J);
-  const Transfer down = velocity_transfer(l.vmax, 0.0, vf, af, l.amax, l.amin, J);
-  const double cruise = T - up.duration - down.duration;
+  const double cruise = T - c.up.duration - c.down.duration;
   if (cruise < -1e-9 * (1.0 + T)) return false;
   out.reset(s.p, s.v, s.a);
-  push_transfer(out, up);
+  push_transfer(out, c.up);
   out.push(cruise, 0.0);
-  push_transfer(out, down);
+  push_transfer(out, c.down);
   return true;
+}
+
+}  // namespace
+
+bool max_displacement_profile(double T, const AxisState& s, double vf, double af,
+                              const AxisLimits& l, Profile& out) {
+  return max_profile(MaxContext(s, vf, af, l), T, out);
 }
 
 bool min_displacement_profile(double T, const AxisState& s, double vf, double af,
                               const AxisLimits& l, Profile& out) {
   Profile m;
-  if (!max_displacement_profile(T, AxisState{-s.p, -s.v, -s.a}, -vf, -af, mirror(l), m)) {
-    return false;
-  }
+  if (!max_profile(MaxContext::mirrored(s, vf, af, l), T, m)) return false;
   out.reset(s.p, s.v, s.a);
   for (int k = 0; k < m.n; ++k) out.push(m.t[k], -m.j[k]);
   return true;
@@ -244,6 +274,7 @@ struct IntervalList {
 template <typename F>
 IntervalList sign_intervals(F&& fun, const double* times, const double* values, int m,
                             double slope, double tol, bool unbounded) {
+  const double ftol = 1e-2 * tol;
   IntervalList out;
   bool in_prev = values[0] >= -tol;
   if (in_prev) out.open(times[0]);
@@ -254,10 +285,11 @@ IntervalList sign_intervals(F&& fun, const double* times, const double* values, 
     if (in != in_prev) {
       const double t0 = times[k - 1], t1 = times[k];
       if (in) {
-        out.open(values[k - 1] >= 0.0 ? t0 : bracketed_root(fun, t0, t1, values[k - 1], values[k]));
+        out.open(values[k - 1] >= 0.0 ? t0
+                                      : bracketed_root(fun, t0, t1, values[k - 1], values[k], ftol));
       } else if (values[k - 1] > 0.0) {
         auto neg = [&](double T) { return -fun(T); };
-        out.close(bracketed_root(neg, t0, t1, -values[k - 1], -values[k]));
+        out.close(bracketed_root(neg, t0, t1, -values[k - 1], -values[k], ftol));
       } else {
         out.close(t0);
       }
@@ -315,25 +347,24 @@ void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double sf, doub
 
 bool feasible_durations(const AxisState& s, const AxisState& target, const AxisLimits& l,
                         FeasibleDurations& out) {
-  const double J = l.jmax;
   const double D = target.p - s.p;
-  const double Tv = velocity_transfer(s.v, s.a, target.v, target.a, l.amax, l.amin, J).duration;
-  const double cap_hi = velocity_transfer(s.v, s.a, l.vmax, 0.0, l.amax, l.amin, J).duration +
-                        velocity_transfer(l.vmax, 0.0, target.v, target.a, l.amax, l.amin, J).duration;
-  const double cap_lo = velocity_transfer(s.v, s.a, l.vmin, 0.0, l.amax, l.amin, J).duration +
-                        velocity_transfer(l.vmin, 0.0, target.v, target.a, l.amax, l.amin, J).duration;
-  const double Tc = std::max({Tv, cap_hi, cap_lo});
+  const MaxContext hi(s, target.v, target.a, l);
+  const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
+  const double Tv = hi.fastest.duration;
+  const double Tc = std::max({Tv, hi.up.duration + hi.down.duration,
+                              lo.up.duration + lo.down.duration});
   const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
 
-  // f(T) = Pmax(T) - D and g(T) = D - Pmin(T).
+  // f(T) = Pmax(T) - D and g(T) = D - Pmin(T); the minimiser is the mirrored
+  // maximiser, whose final position is -Pmin.
   Profile prof;
   auto f = [&](double T) {
-    if (!max_displacement_profile(T, s, target.v, target.a, l, prof)) return -kInf;
+    if (!max_profile(hi, T, prof)) return -kInf;
     return prof.p[prof.n] - target.p;
   };
   auto g = [&](double T) {
-    if (!min_displacement_profile(T, s, target.v, target.a, l, prof)) return -kInf;
-    return target.p - prof.p[prof.n];
+    if (!max_profile(lo, T, prof)) return -kInf;
+    return target.p + prof.p[prof.n];
   };
   // The extremal profiles exist only where (vf, af) is reachable at all:
   // scan f and g separately on each of those intervals.
