@@ -380,27 +380,77 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
 bool velocity_feasible_durations(const AxisState& s, double vf, double af, const AxisLimits& l,
                                  FeasibleDurations& out) {
   // Largest and smallest velocity change in T: two ramps meeting at
-  // (a0 + af +- J T) / 2, clipped to a plateau at amax or amin.
+  // ap = (a0 + af +- J T) / 2, clipped to a plateau at amax or amin. Both
+  // are piecewise quadratic in T, so the durations where they equal dv are
+  // closed-form roots; between consecutive roots feasibility is constant.
   const double J = l.jmax, a0 = s.a, dv = vf - s.v;
+  const double cap_hi = (2.0 * l.amax - a0 - af) / J;  // ap reaches amax
+  const double cap_lo = (a0 + af - 2.0 * l.amin) / J;  // ap reaches amin
   auto dv_max = [&](double T) {
-    const double ap = 0.5 * (a0 + af + J * T);
-    if (ap <= l.amax) return (2.0 * ap * ap - a0 * a0 - af * af) / (2.0 * J);
-    const double hold = T - (2.0 * l.amax - a0 - af) / J;
-    return (2.0 * l.amax * l.amax - a0 * a0 - af * af) / (2.0 * J) + l.amax * hold;
+    if (T <= cap_hi) {
+      const double ap = 0.5 * (a0 + af + J * T);
+      return (2.0 * ap * ap - a0 * a0 - af * af) / (2.0 * J);
+    }
+    return (2.0 * l.amax * l.amax - a0 * a0 - af * af) / (2.0 * J) + l.amax * (T - cap_hi);
   };
   auto dv_min = [&](double T) {
-    const double ap = 0.5 * (a0 + af - J * T);
-    if (ap >= l.amin) return (a0 * a0 + af * af - 2.0 * ap * ap) / (2.0 * J);
-    const double hold = T - (a0 + af - 2.0 * l.amin) / J;
-    return (a0 * a0 + af * af - 2.0 * l.amin * l.amin) / (2.0 * J) + l.amin * hold;
+    if (T <= cap_lo) {
+      const double ap = 0.5 * (a0 + af - J * T);
+      return (a0 * a0 + af * af - 2.0 * ap * ap) / (2.0 * J);
+    }
+    return (a0 * a0 + af * af - 2.0 * l.amin * l.amin) / (2.0 * J) + l.amin * (T - cap_lo);
   };
   const double Tv = velocity_transfer(s.v, a0, vf, af, l.amax, l.amin, J).duration;
-  const double Tc = std::max({Tv, (2.0 * l.amax - a0 - af) / J, (a0 + af - 2.0 * l.amin) / J});
-  auto f = [&](double T) { return dv_max(T) - dv; };
-  auto g = [&](double T) { return dv - dv_min(T); };
+  const double tol = 1e-10 * (1.0 + std::abs(dv) + (a0 * a0 + af * af) / J);
+  auto feasible = [&](double T) { return dv_min(T) - tol <= dv && dv <= dv_max(T) + tol; };
+
+  double b[6];
+  int nb = 0;
+  auto add = [&](double T) {  // insertion into the sorted breakpoints
+    if (!(T > Tv && std::isfinite(T)) || nb == 6) return;
+    int k = nb++;
+    for (; k > 0 && b[k - 1] > T; --k) b[k] = b[k - 1];
+    b[k] = T;
+  };
+  const double Y = 0.5 * (2.0 * J * dv + a0 * a0 + af * af);  // ap^2 where dv_max = dv
+  if (Y >= 0.0) {
+    for (double ap : {std::sqrt(Y), -std::sqrt(Y)}) {
+      if (ap <= l.amax) add((2.0 * ap - a0 - af) / J);
+    }
+  }
+  add(cap_hi + (dv - (2.0 * l.amax * l.amax - a0 * a0 - af * af) / (2.0 * J)) / l.amax);
+  const double X = 0.5 * (a0 * a0 + af * af - 2.0 * J * dv);  // ap^2 where dv_min = dv
+  if (X >= 0.0) {
+    for (double ap : {std::sqrt(X), -std::sqrt(X)}) {
+      if (ap >= l.amin) add((a0 + af - 2.0 * ap) / J);
+    }
+  }
+  add(cap_lo + (dv - (a0 * a0 + af * af - 2.0 * l.amin * l.amin) / (2.0 * J)) / l.amin);
+
+  // Walk the pieces Tv | (Tv, b0) | b0 | (b0, b1) | ... | (b_last, inf).
   out.count = 0;
-  scan_intervals(f, g, Tv, kInf, Tc, l.amax, -l.amin, 1e-12 * (1.0 + std::abs(dv)), out);
-  return out.count > 0 && std::isinf(out.hi[out.count - 1]);
+  bool open = false;
+  auto visit = [&](double T, double at) {
+    const bool in = feasible(at);
+    if (in && !open && out.count < FeasibleDurations::kMaxIntervals) {
+      out.lo[out.count] = T;
+      out.hi[out.count] = kInf;
+      ++out.count;
+      open = true;
+    } else if (!in && open) {
+      out.hi[out.count - 1] = T;
+      open = false;
+    }
+  };
+  visit(Tv, Tv);
+  double prev = Tv;
+  for (int k = 0; k < nb; ++k) {
+    if (b[k] > prev) visit(prev, 0.5 * (prev + b[k]));
+    visit(b[k], b[k]);
+    prev = b[k];
+  }
+  visit(prev, prev + 1.0 + prev);
+  return out.count > 0 && open;
 }
 
 ScalarSample AxisMotion::at(double t) const {
