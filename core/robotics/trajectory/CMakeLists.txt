@@ -8,4 +8,5 @@ target_sources(ganglion_robotics PRIVATE
   trapezoidal_profile.cpp
   profile.cpp
   profile_solver.cpp
-  axis_planner.cpp)
+  axis_planner.cpp
+  cartesian_path.cpp)

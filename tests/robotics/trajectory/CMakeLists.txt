@@ -9,3 +9,5 @@ ganglion_add_test(NAME robotics_trajectory_jerk_limited_otg_test
   SOURCES jerk_limited_otg_test.cpp LIBS ganglion::robotics LABELS robotics rt)
 ganglion_add_test(NAME robotics_trajectory_otg_optimality_test
   SOURCES otg_optimality_test.cpp LIBS ganglion::robotics LABELS robotics)
+ganglion_add_test(NAME robotics_trajectory_cartesian_path_test
+  SOURCES cartesian_path_test.cpp LIBS ganglion::robotics LABELS robotics)
