@@ -130,23 +130,60 @@ Result validate(const PlanRequest& req) {
 }
 
 Result plan(const PlanRequest& req, AxisPlan* axes, double& duration) {
-  FeasibleDurations fd[kMaxJoints];
+  auto misses = [&](int i, double miss) {
+    const double D = req.target[i].p - req.start[i].p;
+    return !(miss <= 1e-9 * (1.0 + std::abs(D)));
+  };
+  // Fast path: each DoF's minimum duration only, then every DoF directly at
+  // the common duration. Most problems end here; a DoF for which that
+  // duration is blocked sends the plan to the full interval search below.
+  double tmin[kMaxJoints];
   int slowest = 0;
   for (int i = 0; i < req.n; ++i) {
     axes[i].reference = -1;
     axes[i].scale = 1.0;
     axes[i].offset = 0.0;
+    if (req.interface == ControlInterface::kVelocity) {
+      const AxisLimits& l = req.limits[i];
+      tmin[i] = velocity_transfer(req.start[i].v, req.start[i].a, req.target[i].v,
+                                  req.target[i].a, l.amax, l.amin, l.jmax)
+                    .duration;
+    } else if (!minimum_duration(req.start[i], req.target[i], req.limits[i], tmin[i])) {
+      return Result::kErrorSynchronization;
+    }
+    if (tmin[i] >= tmin[slowest]) slowest = i;
+  }
+  {
+    bool ok = true;
+    double T = req.minimum_duration;
+    for (int i = 0; i < req.n; ++i) T = std::max(T, tmin[i]);
+    if (T > kMaxDuration) return Result::kErrorTrajectoryDuration;
+    duration = 0.0;
+    for (int i = 0; i < req.n && ok; ++i) {
+      const double Ti = req.synchronization == Synchronization::kNone
+                            ? std::max(tmin[i], req.minimum_duration)
+                            : T;
+      ok = !misses(i, build_axis(req, i, Ti, axes[i]));
+      duration = std::max(duration, Ti);
+    }
+    if (ok) {
+      if (req.synchronization == Synchronization::kPhase && req.n > 1 &&
+          req.interface == ControlInterface::kPosition) {
+        try_phase_sync(req, slowest, axes);
+      }
+      return Result::kWorking;
+    }
+  }
+
+  // Full search over every DoF's feasible intervals.
+  FeasibleDurations fd[kMaxJoints];
+  for (int i = 0; i < req.n; ++i) {
     const bool ok = req.interface == ControlInterface::kVelocity
                         ? velocity_feasible_durations(req.start[i], req.target[i].v,
                                                       req.target[i].a, req.limits[i], fd[i])
                         : feasible_durations(req.start[i], req.target[i], req.limits[i], fd[i]);
     if (!ok) return Result::kErrorSynchronization;
-    if (fd[i].minimum() >= fd[slowest].minimum()) slowest = i;
   }
-  auto misses = [&](int i, double miss) {
-    const double D = req.target[i].p - req.start[i].p;
-    return !(miss <= 1e-9 * (1.0 + std::abs(D)));
-  };
 
   if (req.synchronization == Synchronization::kNone) {
     duration = 0.0;

@@ -3,6 +3,13 @@
 /// Validation and multi-DoF synchronisation of the jerk-limited generator,
 /// on plain arrays so that every JerkLimitedOtg<N> shares one compiled copy.
 ///
+/// Fast path. Each DoF's minimum duration is found alone (a walk over its
+/// grid that stops at the first feasible duration); the common duration is
+/// T = max(minimum_duration, max_i Tmin_i), and every DoF is built directly
+/// at T: its blend misses the target exactly when T is blocked for it (the
+/// extremal profiles are exact, so this test needs no grid). If every DoF
+/// fits, that is the answer; otherwise the full search below runs.
+///
 /// Synchronisation (position interface). Each DoF i has a set of feasible
 /// durations F_i = [lo_0, hi_0] u ... u [lo_k, inf) (profile_solver.hpp).
 /// The synchronised duration is the smallest T >= max(minimum_duration,

@@ -55,6 +55,7 @@ Shape maximiser_shape(double T, double a0, double dv, double af, const AxisLimit
     const double Q = 0.5 * (2.0 * J * dv + a0 * a0 - af * af);
     const double sum = Q / S;
     consider(0.5 * (sum + S), 0.5 * (sum - S), 0.0, 0.0);
+    if (best.violation <= 0.0) return best;  // the valid shape is unique
   }
   // H: a_hi = amax held for t2; a_lo^2 - 2 amax a_lo + J (dv - C) = 0.
   {
@@ -64,6 +65,7 @@ Shape maximiser_shape(double T, double a0, double dv, double af, const AxisLimit
     if (disc >= 0.0) {
       const double a_lo = amax - std::sqrt(disc);
       consider(amax, a_lo, T - (2.0 * amax - a0 + af - 2.0 * a_lo) / J, 0.0);
+      if (best.violation <= 0.0) return best;
     }
   }
   // L: a_lo = amin held for t6; a_hi^2 - 2 amin a_hi + J (C - dv) = 0.
@@ -74,6 +76,7 @@ Shape maximiser_shape(double T, double a0, double dv, double af, const AxisLimit
     if (disc >= 0.0) {
       const double a_hi = amin + std::sqrt(disc);
       consider(a_hi, amin, 0.0, T - (2.0 * a_hi - a0 - 2.0 * amin + af) / J);
+      if (best.violation <= 0.0) return best;
     }
   }
   // HL: t2 + t6 = T - K1 and amax t2 + amin t6 = dv - K2.
@@ -343,6 +346,58 @@ void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double sf, doub
   }
 }
 
+// The earliest T in [a, b] with f(T) >= 0 and g(T) >= 0 (same conventions
+// as scan_intervals), walking the grid cell by cell and stopping at the
+// first cell where both sets overlap, so that finding a minimum duration
+// costs only the evaluations up to it.
+template <typename F, typename G>
+bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double sf, double sg,
+                    double tol, double& T) {
+  const bool unbounded = std::isinf(b);
+  const double end = unbounded ? std::max(a, Tc) : b;
+  const double ftol = 1e-2 * tol;
+  double t0 = a, f0 = f(a), g0 = g(a);
+  bool fin = f0 >= -tol, gin = g0 >= -tol;
+  if (fin && gin) {
+    T = a;
+    return true;
+  }
+  const int m = end > a ? kGrid : 0;
+  auto neg_f = [&](double x) { return -f(x); };
+  auto neg_g = [&](double x) { return -g(x); };
+  for (int k = 1; k <= m; ++k) {
+    const double x = static_cast<double>(k) / kGrid;
+    const double t1 = k == kGrid ? end : a + (end - a) * x * x;
+    const double f1 = f(t1), g1 = g(t1);
+    const double floor1 = (k == m && !unbounded) ? -tol : 0.0;
+    const bool fin1 = f1 >= floor1, gin1 = g1 >= floor1;
+    // Where f and g enter or leave their non-negative sets inside the cell.
+    double rf = t0, rg = t0;
+    if (fin1 && !fin) rf = f0 >= 0.0 ? t0 : bracketed_root(f, t0, t1, f0, f1, ftol);
+    if (!fin1 && fin) rf = f0 > 0.0 ? bracketed_root(neg_f, t0, t1, -f0, -f1, ftol) : t0;
+    if (gin1 && !gin) rg = g0 >= 0.0 ? t0 : bracketed_root(g, t0, t1, g0, g1, ftol);
+    if (!gin1 && gin) rg = g0 > 0.0 ? bracketed_root(neg_g, t0, t1, -g0, -g1, ftol) : t0;
+    if (fin1 && gin1) {
+      T = std::max(fin ? t0 : rf, gin ? t0 : rg);
+      return true;
+    }
+    if (fin1 && !fin && gin && !gin1 && rf <= rg) {  // f enters before g leaves
+      T = rf;
+      return true;
+    }
+    if (gin1 && !gin && fin && !fin1 && rg <= rf) {  // g enters before f leaves
+      T = rg;
+      return true;
+    }
+    t0 = t1, f0 = f1, g0 = g1, fin = fin1, gin = gin1;
+  }
+  if (!unbounded) return false;
+  T = end;
+  if (f0 < 0.0) T = std::max(T, end - f0 / sf);
+  if (g0 < 0.0) T = std::max(T, end - g0 / sg);
+  return std::isfinite(T);
+}
+
 }  // namespace
 
 bool feasible_durations(const AxisState& s, const AxisState& target, const AxisLimits& l,
@@ -375,6 +430,32 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
     scan_intervals(f, g, reach.lo[k], reach.hi[k], Tc, l.vmax, -l.vmin, ptol, out);
   }
   return out.count > 0 && std::isinf(out.hi[out.count - 1]);
+}
+
+bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLimits& l,
+                      double& T) {
+  const double D = target.p - s.p;
+  const MaxContext hi(s, target.v, target.a, l);
+  const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
+  const double Tv = hi.fastest.duration;
+  const double Tc = std::max({Tv, hi.up.duration + hi.down.duration,
+                              lo.up.duration + lo.down.duration});
+  const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
+  Profile prof;
+  auto f = [&](double t) {
+    if (!max_profile(hi, t, prof)) return -kInf;
+    return prof.p[prof.n] - target.p;
+  };
+  auto g = [&](double t) {
+    if (!max_profile(lo, t, prof)) return -kInf;
+    return target.p + prof.p[prof.n];
+  };
+  FeasibleDurations reach;
+  if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
+  for (int k = 0; k < reach.count; ++k) {
+    if (first_feasible(f, g, reach.lo[k], reach.hi[k], Tc, l.vmax, -l.vmin, ptol, T)) return true;
+  }
+  return false;
 }
 
 bool velocity_feasible_durations(const AxisState& s, double vf, double af, const AxisLimits& l,
@@ -508,7 +589,8 @@ bool velocity_fixed_duration(double T, const AxisState& s, double vf, double af,
   out.push(std::abs(ap - s.a) / J, ap >= s.a ? J : -J);
   out.push(hold, 0.0);
   out.push(std::abs(af - ap) / J, af >= ap ? J : -J);
-  return true;
+  // Inside a blocked gap no a_p reaches vf: report it.
+  return std::abs(out.v[out.n] - vf) <= 1e-9 * (1.0 + std::abs(vf) + std::abs(s.v));
 }
 
 }  // namespace ganglion::trajectory

@@ -132,6 +132,11 @@ struct FeasibleDurations {
 bool feasible_durations(const AxisState& start, const AxisState& target, const AxisLimits& lim,
                         FeasibleDurations& out);
 
+/// Only the minimum duration (lo[0] of feasible_durations), found by walking
+/// the same grid and stopping at the first feasible cell. False if none.
+bool minimum_duration(const AxisState& start, const AxisState& target, const AxisLimits& lim,
+                      double& T);
+
 /// A position-controlled DoF over a fixed duration: the blend of the two
 /// extremal profiles (see the file comment). weight 1 uses `upper` alone.
 struct AxisMotion {
@@ -157,7 +162,7 @@ bool velocity_feasible_durations(const AxisState& start, double vf, double af,
                                  const AxisLimits& lim, FeasibleDurations& out);
 
 /// Velocity interface: a profile of duration T >= the minimum transfer time
-/// from `start` to (vf, af). False if T is too short.
+/// from `start` to (vf, af). False if T is too short or blocked.
 bool velocity_fixed_duration(double T, const AxisState& start, double vf, double af,
                              const AxisLimits& lim, Profile& out);
 
