@@ -252,6 +252,36 @@ bool FeasibleDurations::contains(double T, double tol) const {
 
 namespace {
 
+// Grid over [a, end]: kLocal points spaced uniformly over the problem's own
+// time scale tau (where the narrow features of f and g live when the limits
+// are far away), then the rest quadratically denser towards a, up to end.
+// Writes times[0..m] (times[0] = a, times[m] = end) and returns m.
+constexpr int kLocal = 12;
+int fill_grid(double a, double end, double tau, double* times) {
+  times[0] = a;
+  if (!(end > a)) return 0;
+  int m = 0;
+  const double local_end = a + 1.5 * tau;
+  if (local_end < end) {
+    for (int k = 1; k <= kLocal; ++k) times[++m] = a + (local_end - a) * k / kLocal;
+  }
+  const double from = times[m];
+  const int rest = kGrid - m;
+  for (int k = 1; k <= rest; ++k) {
+    const double x = static_cast<double>(k) / rest;
+    times[++m] = k == rest ? end : from + (end - from) * x * x;
+  }
+  return m;
+}
+
+// The problem's own time scale, s: what the jerk alone needs to cover the
+// distance, cancel the velocities and the accelerations.
+double time_scale(const AxisState& s, const AxisState& t, const AxisLimits& l) {
+  const double J = l.jmax;
+  return std::cbrt(std::abs(t.p - s.p) / J) + std::sqrt((std::abs(s.v) + std::abs(t.v)) / J) +
+         (std::abs(s.a) + std::abs(t.a)) / J;
+}
+
 // Sorted disjoint intervals, the last one possibly unbounded.
 struct IntervalList {
   static constexpr int kMax = FeasibleDurations::kMaxIntervals;
@@ -314,20 +344,12 @@ IntervalList sign_intervals(F&& fun, const double* times, const double* values, 
 // changes are refined (each varies slowly even where the window between
 // them is narrow), and the two sets are intersected.
 template <typename F, typename G>
-void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double sf, double sg,
-                    double tol, FeasibleDurations& out) {
+void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, double sf,
+                    double sg, double tol, FeasibleDurations& out) {
   const bool unbounded = std::isinf(b);
   const double end = unbounded ? std::max(a, Tc) : b;
   double times[kGrid + 1], fv[kGrid + 1], gv[kGrid + 1];
-  int m = 0;
-  times[0] = a;
-  if (end > a) {
-    m = kGrid;
-    for (int k = 1; k <= kGrid; ++k) {
-      const double x = static_cast<double>(k) / kGrid;
-      times[k] = k == kGrid ? end : a + (end - a) * x * x;
-    }
-  }
+  const int m = fill_grid(a, end, tau, times);
   for (int k = 0; k <= m; ++k) {
     fv[k] = f(times[k]);
     gv[k] = g(times[k]);
@@ -351,8 +373,8 @@ void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double sf, doub
 // first cell where both sets overlap, so that finding a minimum duration
 // costs only the evaluations up to it.
 template <typename F, typename G>
-bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double sf, double sg,
-                    double tol, double& T) {
+bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, double sf,
+                    double sg, double tol, double& T) {
   const bool unbounded = std::isinf(b);
   const double end = unbounded ? std::max(a, Tc) : b;
   const double ftol = 1e-2 * tol;
@@ -362,12 +384,12 @@ bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double sf, doub
     T = a;
     return true;
   }
-  const int m = end > a ? kGrid : 0;
+  double times[kGrid + 1];
+  const int m = fill_grid(a, end, tau, times);
   auto neg_f = [&](double x) { return -f(x); };
   auto neg_g = [&](double x) { return -g(x); };
   for (int k = 1; k <= m; ++k) {
-    const double x = static_cast<double>(k) / kGrid;
-    const double t1 = k == kGrid ? end : a + (end - a) * x * x;
+    const double t1 = times[k];
     const double f1 = f(t1), g1 = g(t1);
     const double floor1 = (k == m && !unbounded) ? -tol : 0.0;
     const bool fin1 = f1 >= floor1, gin1 = g1 >= floor1;
@@ -409,6 +431,7 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   const double Tc = std::max({Tv, hi.up.duration + hi.down.duration,
                               lo.up.duration + lo.down.duration});
   const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
+  const double tau = time_scale(s, target, l);
 
   // f(T) = Pmax(T) - D and g(T) = D - Pmin(T); the minimiser is the mirrored
   // maximiser, whose final position is -Pmin.
@@ -427,7 +450,7 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   out.count = 0;
   if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
   for (int k = 0; k < reach.count; ++k) {
-    scan_intervals(f, g, reach.lo[k], reach.hi[k], Tc, l.vmax, -l.vmin, ptol, out);
+    scan_intervals(f, g, reach.lo[k], reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, out);
   }
   return out.count > 0 && std::isinf(out.hi[out.count - 1]);
 }
@@ -441,6 +464,7 @@ bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLim
   const double Tc = std::max({Tv, hi.up.duration + hi.down.duration,
                               lo.up.duration + lo.down.duration});
   const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
+  const double tau = time_scale(s, target, l);
   Profile prof;
   auto f = [&](double t) {
     if (!max_profile(hi, t, prof)) return -kInf;
@@ -453,7 +477,9 @@ bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLim
   FeasibleDurations reach;
   if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
   for (int k = 0; k < reach.count; ++k) {
-    if (first_feasible(f, g, reach.lo[k], reach.hi[k], Tc, l.vmax, -l.vmin, ptol, T)) return true;
+    if (first_feasible(f, g, reach.lo[k], reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, T)) {
+      return true;
+    }
   }
   return false;
 }
