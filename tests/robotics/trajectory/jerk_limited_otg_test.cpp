@@ -87,6 +87,31 @@ TEST_CASE("random full-state problems all plan, within limits, ending on target"
                    64);
 }
 
+TEST_CASE("a million one-DoF full-state problems all plan and end on target") {
+  // The bulk run: one DoF at a time (the synchronised suites above cover
+  // several), 16 samples for the limits, exact start and end checks.
+  Rng rng(ganglion::test::options().seed + 10);
+  JerkLimitedOtg<1> otg;
+  Trajectory<1> traj;
+  InputParameter<1> in;
+  CheckStats st;
+  const auto count = ganglion::test::count_or(1000000);
+  std::uint64_t working = 0;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    random_problem(rng, 1, in, true, (k % 4) == 3);
+    if (otg.calculate(in, traj) != Result::kWorking) continue;
+    ++working;
+    check_trajectory(in, traj, 16, st);
+  }
+  MESSAGE("problems: " << count << ", working: " << working << ", worst final position error: "
+                       << st.worst_position << ", worst state error: " << st.worst_state
+                       << ", worst limit excess: " << st.worst_limit);
+  CHECK(working == count);
+  CHECK(st.worst_position <= 1e-8);
+  CHECK(st.worst_state <= 1e-8);
+  CHECK(st.worst_limit <= 1e-9);
+}
+
 TEST_CASE("random rest-to-rest problems all plan") {
   run_random_suite(ganglion::test::options().seed + 1, ganglion::test::count_or(50000) / 2 + 1,
                    false, false, 64);
