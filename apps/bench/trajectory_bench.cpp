@@ -80,7 +80,8 @@ void otg_calculation(benchmark::State& state, bool full_state) {
   }
   std::sort(us.begin(), us.end());
   auto pct = [&](double q) {
-    return us[std::min(us.size() - 1, static_cast<std::size_t>(q * static_cast<double>(us.size())))];
+    return us[std::min(us.size() - 1,
+                       static_cast<std::size_t>(q * static_cast<double>(us.size())))];
   };
   state.counters["median_us"] = pct(0.5);
   state.counters["p99_us"] = pct(0.99);
@@ -88,10 +89,24 @@ void otg_calculation(benchmark::State& state, bool full_state) {
   state.counters["errors"] = static_cast<double>(errors);
 }
 
-void otg_full_state(benchmark::State& s) { otg_calculation(s, true); }
-void otg_rest_to_rest(benchmark::State& s) { otg_calculation(s, false); }
+void otg_full_state(benchmark::State& s) {
+  otg_calculation(s, true);
+}
+void otg_rest_to_rest(benchmark::State& s) {
+  otg_calculation(s, false);
+}
 
 }  // namespace
 
-BENCHMARK(otg_full_state)->Arg(1)->Arg(3)->Arg(7)->Iterations(kProblems)->Unit(benchmark::kMicrosecond);
-BENCHMARK(otg_rest_to_rest)->Arg(1)->Arg(3)->Arg(7)->Iterations(kProblems)->Unit(benchmark::kMicrosecond);
+BENCHMARK(otg_full_state)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(7)
+    ->Iterations(kProblems)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(otg_rest_to_rest)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(7)
+    ->Iterations(kProblems)
+    ->Unit(benchmark::kMicrosecond);

@@ -8,5 +8,6 @@ target_sources(ganglion_robotics PRIVATE
   trapezoidal_profile.cpp
   profile.cpp
   profile_solver.cpp
+  velocity_transfer.cpp
   axis_planner.cpp
   cartesian_path.cpp)

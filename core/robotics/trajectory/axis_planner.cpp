@@ -88,8 +88,8 @@ bool try_phase_sync(const PlanRequest& req, int r, AxisPlan* axes) {
 double build_axis(const PlanRequest& req, int i, double T, AxisPlan& axis) {
   if (req.interface == ControlInterface::kVelocity) {
     axis.motion.weight = 1.0;
-    return velocity_fixed_duration(T, req.start[i], req.target[i].v, req.target[i].a,
-                                   req.limits[i], axis.motion.upper)
+    return velocity_fixed_duration(T, req.start[i], req.target[i].v, req.target[i].a, req.limits[i],
+                                   axis.motion.upper)
                ? 0.0
                : std::numeric_limits<double>::infinity();
   }
@@ -145,8 +145,8 @@ Result plan(const PlanRequest& req, AxisPlan* axes, double& duration) {
     axes[i].offset = 0.0;
     if (req.interface == ControlInterface::kVelocity) {
       const AxisLimits& l = req.limits[i];
-      tmin[i] = velocity_transfer(req.start[i].v, req.start[i].a, req.target[i].v,
-                                  req.target[i].a, l.amax, l.amin, l.jmax)
+      tmin[i] = velocity_transfer(req.start[i].v, req.start[i].a, req.target[i].v, req.target[i].a,
+                                  l.amax, l.amin, l.jmax)
                     .duration;
     } else if (!minimum_duration(req.start[i], req.target[i], req.limits[i], tmin[i])) {
       return Result::kErrorSynchronization;

@@ -38,10 +38,10 @@ namespace ganglion::trajectory {
 
 /// One DoF of a planned trajectory.
 struct AxisPlan {
-  AxisMotion motion;   ///< this DoF's own motion (unused when reference >= 0)
-  int reference = -1;  ///< phase sync: index of the DoF this one scales, else -1
-  double scale = 1.0;  ///< k_i of the phase-synchronised copy
-  double offset = 0.0; ///< p0_i - k_i p0_r, unit
+  AxisMotion motion;    ///< this DoF's own motion (unused when reference >= 0)
+  int reference = -1;   ///< phase sync: index of the DoF this one scales, else -1
+  double scale = 1.0;   ///< k_i of the phase-synchronised copy
+  double offset = 0.0;  ///< p0_i - k_i p0_r, unit
 };
 
 /// Everything the planner needs, as arrays of n entries.
@@ -52,7 +52,7 @@ struct PlanRequest {
   const AxisLimits* limits = nullptr;  ///< limits (n)
   ControlInterface interface = ControlInterface::kPosition;
   Synchronization synchronization = Synchronization::kTime;
-  double minimum_duration = 0.0;       ///< s
+  double minimum_duration = 0.0;  ///< s
 };
 
 /// Checks the request. kErrorInvalidInput for non-finite values, limits of

@@ -16,8 +16,8 @@ namespace ganglion::trajectory {
 /// Pose, velocity and acceleration of a frame on a Cartesian path, all in the
 /// world (base) frame.
 struct CartesianState {
-  Pose pose;                                                  ///< position (3), m; orientation
-  Twist velocity;                                             ///< linear (3) m/s, angular (3) rad/s
+  Pose pose;       ///< position (3), m; orientation
+  Twist velocity;  ///< linear (3) m/s, angular (3) rad/s
   Eigen::Vector3d linear_acceleration = Eigen::Vector3d::Zero();   ///< (3), m/s^2
   Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  ///< (3), rad/s^2
 };
@@ -38,7 +38,9 @@ class CartesianPath {
   /// (1/s) and d2s/dt2 = sddot (1/s^2). Never allocates.
   CartesianState at(double s, double sdot = 0.0, double sddot = 0.0) const;
   /// State when s(t) comes from a profile sample (position = s, ...).
-  CartesianState at(const ScalarSample& s) const { return at(s.position, s.velocity, s.acceleration); }
+  CartesianState at(const ScalarSample& s) const {
+    return at(s.position, s.velocity, s.acceleration);
+  }
 
   double length() const { return length_; }  ///< |p_B - p_A|, m
   double angle() const { return angle_; }    ///< shortest rotation angle theta, rad
@@ -46,10 +48,10 @@ class CartesianPath {
   const Pose& end() const { return end_; }
 
  private:
-  Pose start_, end_;                 // end_ orientation on the same hemisphere as start_
-  Eigen::Vector3d delta_;            // p_B - p_A (3), m
-  Eigen::Vector3d axis_world_;       // unit rotation axis in the world frame (3)
-  Eigen::Vector3d axis_body_;        // same axis in A's frame (3)
+  Pose start_, end_;            // end_ orientation on the same hemisphere as start_
+  Eigen::Vector3d delta_;       // p_B - p_A (3), m
+  Eigen::Vector3d axis_world_;  // unit rotation axis in the world frame (3)
+  Eigen::Vector3d axis_body_;   // same axis in A's frame (3)
   double length_ = 0.0, angle_ = 0.0;
 };
 
@@ -88,7 +90,7 @@ class JerkLimitedCartesianMotion {
 
   /// State at time t (s) since the start; valid after plan() succeeded.
   CartesianState at(double t) const;
-  double duration() const { return trajectory_.duration(); }  ///< s
+  double duration() const { return trajectory_.duration(); }       ///< s
   const Trajectory<1>& trajectory() const { return trajectory_; }  ///< s(t) trajectory
 
  private:

@@ -6,8 +6,7 @@
 
 namespace ganglion::trajectory {
 
-CubicPolynomial::CubicPolynomial(double t0, double tf, double q0, double v0, double qf,
-                                 double vf)
+CubicPolynomial::CubicPolynomial(double t0, double tf, double q0, double v0, double qf, double vf)
     : t0_(t0), tf_(tf) {
   if (!(std::isfinite(t0) && std::isfinite(tf) && std::isfinite(q0) && std::isfinite(v0) &&
         std::isfinite(qf) && std::isfinite(vf))) {

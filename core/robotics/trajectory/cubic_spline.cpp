@@ -23,9 +23,10 @@ CubicSpline::CubicSpline(std::vector<double> times, std::vector<double> position
                          double v_start, double v_end)
     : t_(std::move(times)), q_(std::move(positions)) {
   if (t_.size() < 2 || t_.size() != q_.size()) {
-    throw std::invalid_argument("CubicSpline: expected at least 2 knots and as many positions as "
-                                "times, found " + std::to_string(t_.size()) + " times and " +
-                                std::to_string(q_.size()) + " positions");
+    throw std::invalid_argument(
+        "CubicSpline: expected at least 2 knots and as many positions as "
+        "times, found " +
+        std::to_string(t_.size()) + " times and " + std::to_string(q_.size()) + " positions");
   }
   for (std::size_t i = 0; i < t_.size(); ++i) {
     if (!std::isfinite(t_[i]) || !std::isfinite(q_[i])) {

@@ -35,9 +35,9 @@ struct InputParameter {
   Vector target_velocity;       ///< vf (n), unit/s
   Vector target_acceleration;   ///< af (n), unit/s^2
 
-  Vector max_velocity;      ///< vmax (n) > 0, unit/s
-  Vector max_acceleration;  ///< amax (n) > 0, unit/s^2
-  Vector max_jerk;          ///< jmax (n) > 0, unit/s^3
+  Vector max_velocity;                     ///< vmax (n) > 0, unit/s
+  Vector max_acceleration;                 ///< amax (n) > 0, unit/s^2
+  Vector max_jerk;                         ///< jmax (n) > 0, unit/s^3
   std::optional<Vector> min_velocity;      ///< vmin (n) < 0, unit/s; default -vmax
   std::optional<Vector> min_acceleration;  ///< amin (n) < 0, unit/s^2; default -amax
 
@@ -49,9 +49,9 @@ struct InputParameter {
 
   /// Sets the number of DoFs and zeroes everything. Never allocates.
   void resize(int dofs) {
-    for (Vector* v : {&current_position, &current_velocity, &current_acceleration,
-                      &target_position, &target_velocity, &target_acceleration, &max_velocity,
-                      &max_acceleration, &max_jerk}) {
+    for (Vector* v :
+         {&current_position, &current_velocity, &current_acceleration, &target_position,
+          &target_velocity, &target_acceleration, &max_velocity, &max_acceleration, &max_jerk}) {
       v->setZero(dofs);
     }
     min_velocity.reset();

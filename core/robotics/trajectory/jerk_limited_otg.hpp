@@ -51,10 +51,10 @@ class JerkLimitedOtg {
     if (n < 1 || n > kCapacity || (N != Eigen::Dynamic && n != N)) {
       return Result::kErrorInvalidInput;
     }
-    const DofVector<N>* all[] = {&in.current_velocity, &in.current_acceleration,
-                                 &in.target_position,  &in.target_velocity,
+    const DofVector<N>* all[] = {&in.current_velocity,    &in.current_acceleration,
+                                 &in.target_position,     &in.target_velocity,
                                  &in.target_acceleration, &in.max_velocity,
-                                 &in.max_acceleration, &in.max_jerk};
+                                 &in.max_acceleration,    &in.max_jerk};
     for (const DofVector<N>* v : all) {
       if (v->size() != n) return Result::kErrorInvalidInput;
     }
@@ -65,10 +65,10 @@ class JerkLimitedOtg {
     AxisState start[kCapacity], target[kCapacity];
     AxisLimits lim[kCapacity];
     for (int i = 0; i < n; ++i) {
-      start[i] = AxisState{in.current_position[i], in.current_velocity[i],
-                           in.current_acceleration[i]};
-      target[i] = AxisState{in.target_position[i], in.target_velocity[i],
-                            in.target_acceleration[i]};
+      start[i] =
+          AxisState{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]};
+      target[i] =
+          AxisState{in.target_position[i], in.target_velocity[i], in.target_acceleration[i]};
       lim[i].vmax = in.max_velocity[i];
       lim[i].vmin = in.min_velocity ? (*in.min_velocity)[i] : -in.max_velocity[i];
       lim[i].amax = in.max_acceleration[i];

@@ -25,11 +25,11 @@ class Lspb {
   /// (it is a Dirac impulse at the four blend corners). Never allocates.
   ScalarSample sample(double t) const;
 
-  double t0() const { return t0_; }                ///< s
-  double tf() const { return tf_; }                ///< s
-  double blend_time() const { return tb_; }        ///< tb, s
-  double cruise_velocity() const { return v_; }    ///< V, rad/s or m/s
-  double blend_acceleration() const { return a_; } ///< alpha, rad/s^2 or m/s^2
+  double t0() const { return t0_; }                 ///< s
+  double tf() const { return tf_; }                 ///< s
+  double blend_time() const { return tb_; }         ///< tb, s
+  double cruise_velocity() const { return v_; }     ///< V, rad/s or m/s
+  double blend_acceleration() const { return a_; }  ///< alpha, rad/s^2 or m/s^2
 
  private:
   double t0_, tf_, q0_, qf_;

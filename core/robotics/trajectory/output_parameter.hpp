@@ -13,11 +13,11 @@ template <int N = Eigen::Dynamic>
 struct OutputParameter {
   using Vector = DofVector<N>;
 
-  Vector new_position;      ///< p (n) at `time`, unit
-  Vector new_velocity;      ///< v (n), unit/s
-  Vector new_acceleration;  ///< a (n), unit/s^2
-  Vector new_jerk;          ///< j (n), unit/s^3
-  double time = 0.0;        ///< time since the current trajectory was planned, s
+  Vector new_position;           ///< p (n) at `time`, unit
+  Vector new_velocity;           ///< v (n), unit/s
+  Vector new_acceleration;       ///< a (n), unit/s^2
+  Vector new_jerk;               ///< j (n), unit/s^3
+  double time = 0.0;             ///< time since the current trajectory was planned, s
   bool new_calculation = false;  ///< true if this update re-planned
   Trajectory<N> trajectory;      ///< the trajectory being followed
 

@@ -14,13 +14,13 @@ namespace ganglion::trajectory {
 struct Profile {
   static constexpr int kMaxSegments = 7;
 
-  int n = 0;                       ///< number of segments in use
-  double t[kMaxSegments] = {};     ///< segment durations, s
-  double j[kMaxSegments] = {};     ///< segment jerks, unit/s^3
-  double p[kMaxSegments + 1] = {}; ///< position at segment starts, unit
-  double v[kMaxSegments + 1] = {}; ///< velocity at segment starts, unit/s
-  double a[kMaxSegments + 1] = {}; ///< acceleration at segment starts, unit/s^2
-  double duration = 0.0;           ///< sum of t, s
+  int n = 0;                        ///< number of segments in use
+  double t[kMaxSegments] = {};      ///< segment durations, s
+  double j[kMaxSegments] = {};      ///< segment jerks, unit/s^3
+  double p[kMaxSegments + 1] = {};  ///< position at segment starts, unit
+  double v[kMaxSegments + 1] = {};  ///< velocity at segment starts, unit/s
+  double a[kMaxSegments + 1] = {};  ///< acceleration at segment starts, unit/s^2
+  double duration = 0.0;            ///< sum of t, s
 
   /// Clears the segments and sets the start state.
   void reset(double p0, double v0, double a0);

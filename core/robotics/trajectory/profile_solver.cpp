@@ -15,10 +15,6 @@ constexpr int kGrid = 24;
 // Relative tolerance on accelerations when choosing the extremal shape.
 constexpr double kShapeTol = 1e-9;
 
-void push_transfer(Profile& out, const Transfer& tr) {
-  for (int k = 0; k < 3; ++k) out.push(tr.t[k], tr.j[k]);
-}
-
 // The mirrored problem: negate states, swap and negate the limits.
 AxisLimits mirror(const AxisLimits& l) {
   return AxisLimits{-l.vmin, -l.vmax, -l.amin, -l.amax, l.jmax};
@@ -82,8 +78,8 @@ Shape maximiser_shape(double T, double a0, double dv, double af, const AxisLimit
   // HL: t2 + t6 = T - K1 and amax t2 + amin t6 = dv - K2.
   {
     const double K1 = (amax - a0) / J + (amax - amin) / J + (af - amin) / J;
-    const double K2 = (amax * amax - a0 * a0) / (2.0 * J) + (amax * amax - amin * amin) / (2.0 * J) +
-                      (af * af - amin * amin) / (2.0 * J);
+    const double K2 = (amax * amax - a0 * a0) / (2.0 * J) +
+                      (amax * amax - amin * amin) / (2.0 * J) + (af * af - amin * amin) / (2.0 * J);
     const double R = T - K1;
     const double t2 = (dv - K2 - amin * R) / (amax - amin);
     consider(amax, amin, t2, R - t2);
@@ -121,56 +117,6 @@ double bracketed_root(F&& fun, double lo, double hi, double flo, double fhi, dou
   return hi;
 }
 
-}  // namespace
-
-Transfer velocity_transfer(double v0, double a0, double v1, double a1, double amax, double amin,
-                           double jmax) {
-  const double J = jmax;
-  const double dv = v1 - v0;
-  const double dv_direct = 0.5 * (a0 + a1) * std::abs(a1 - a0) / J;
-  Transfer tr;
-  // At dv = dv_direct the minimum time jumps (just above it an up-down shape
-  // needs a peak beyond |a0|, see velocity_feasible_durations), so a state
-  // that is a direct ramp up to rounding must be treated as exactly one:
-  // otherwise re-planning at the end of a trajectory would find the jump.
-  if (std::abs(dv - dv_direct) <= 1e-12 * (1.0 + std::abs(v0) + std::abs(v1))) {
-    tr.t[0] = std::abs(a1 - a0) / J;
-    tr.j[0] = a1 >= a0 ? J : -J;
-    tr.duration = tr.t[0];
-    return tr;
-  }
-  if (dv >= dv_direct) {
-    const double ap = std::sqrt(std::max(0.0, 0.5 * (2.0 * J * dv + a0 * a0 + a1 * a1)));
-    if (ap <= amax) {
-      tr.t[0] = (ap - a0) / J;
-      tr.t[2] = (ap - a1) / J;
-    } else {
-      tr.t[0] = (amax - a0) / J;
-      tr.t[1] = (dv - (2.0 * amax * amax - a0 * a0 - a1 * a1) / (2.0 * J)) / amax;
-      tr.t[2] = (amax - a1) / J;
-    }
-    tr.j[0] = J;
-    tr.j[2] = -J;
-  } else {
-    const double ap = -std::sqrt(std::max(0.0, 0.5 * (a0 * a0 + a1 * a1 - 2.0 * J * dv)));
-    if (ap >= amin) {
-      tr.t[0] = (a0 - ap) / J;
-      tr.t[2] = (a1 - ap) / J;
-    } else {
-      tr.t[0] = (a0 - amin) / J;
-      tr.t[1] = (dv - (a0 * a0 + a1 * a1 - 2.0 * amin * amin) / (2.0 * J)) / amin;
-      tr.t[2] = (a1 - amin) / J;
-    }
-    tr.j[0] = -J;
-    tr.j[2] = J;
-  }
-  for (double& t : tr.t) t = std::max(t, 0.0);
-  tr.duration = tr.t[0] + tr.t[1] + tr.t[2];
-  return tr;
-}
-
-namespace {
-
 // A maximiser problem with its duration-independent transfers precomputed.
 struct MaxContext {
   AxisState s;
@@ -180,7 +126,10 @@ struct MaxContext {
   Transfer up;       // (v0, a0) -> (vmax, 0)
   Transfer down;     // (vmax, 0) -> (vf, af)
   MaxContext(const AxisState& s_, double vf_, double af_, const AxisLimits& l_)
-      : s(s_), vf(vf_), af(af_), l(l_),
+      : s(s_),
+        vf(vf_),
+        af(af_),
+        l(l_),
         fastest(velocity_transfer(s.v, s.a, vf, af, l.amax, l.amin, l.jmax)),
         up(velocity_transfer(s.v, s.a, l.vmax, 0.0, l.amax, l.amin, l.jmax)),
         down(velocity_transfer(l.vmax, 0.0, vf, af, l.amax, l.amin, l.jmax)) {}
@@ -199,7 +148,7 @@ bool max_profile(const MaxContext& c, double T, Profile& out) {
   if (T <= c.fastest.duration * (1.0 + 1e-12) + 1e-12) {
     if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-12) return false;
     out.reset(s.p, s.v, s.a);
-    push_transfer(out, c.fastest);
+    append(out, c.fastest);
     return true;
   }
   const Shape sh = maximiser_shape(T, s.a, c.vf - s.v, af, l);
@@ -221,9 +170,9 @@ bool max_profile(const MaxContext& c, double T, Profile& out) {
   const double cruise = T - c.up.duration - c.down.duration;
   if (cruise < -1e-9 * (1.0 + T)) return false;
   out.reset(s.p, s.v, s.a);
-  push_transfer(out, c.up);
+  append(out, c.up);
   out.push(cruise, 0.0);
-  push_transfer(out, c.down);
+  append(out, c.down);
   return true;
 }
 
@@ -241,13 +190,6 @@ bool min_displacement_profile(double T, const AxisState& s, double vf, double af
   out.reset(s.p, s.v, s.a);
   for (int k = 0; k < m.n; ++k) out.push(m.t[k], -m.j[k]);
   return true;
-}
-
-bool FeasibleDurations::contains(double T, double tol) const {
-  for (int i = 0; i < count; ++i) {
-    if (T >= lo[i] - tol && T <= hi[i] + tol) return true;
-  }
-  return false;
 }
 
 namespace {
@@ -305,8 +247,8 @@ struct IntervalList {
 // set is closed at times[m] (bounded). At the ends, where the extremal
 // profiles coincide, fun >= -tol counts as non-negative.
 template <typename F>
-IntervalList sign_intervals(F&& fun, const double* times, const double* values, int m,
-                            double slope, double tol, bool unbounded) {
+IntervalList sign_intervals(F&& fun, const double* times, const double* values, int m, double slope,
+                            double tol, bool unbounded) {
   const double ftol = 1e-2 * tol;
   IntervalList out;
   bool in_prev = values[0] >= -tol;
@@ -318,8 +260,9 @@ IntervalList sign_intervals(F&& fun, const double* times, const double* values, 
     if (in != in_prev) {
       const double t0 = times[k - 1], t1 = times[k];
       if (in) {
-        out.open(values[k - 1] >= 0.0 ? t0
-                                      : bracketed_root(fun, t0, t1, values[k - 1], values[k], ftol));
+        out.open(values[k - 1] >= 0.0
+                     ? t0
+                     : bracketed_root(fun, t0, t1, values[k - 1], values[k], ftol));
       } else if (values[k - 1] > 0.0) {
         auto neg = [&](double T) { return -fun(T); };
         out.close(bracketed_root(neg, t0, t1, -values[k - 1], -values[k], ftol));
@@ -344,8 +287,8 @@ IntervalList sign_intervals(F&& fun, const double* times, const double* values, 
 // changes are refined (each varies slowly even where the window between
 // them is narrow), and the two sets are intersected.
 template <typename F, typename G>
-void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, double sf,
-                    double sg, double tol, FeasibleDurations& out) {
+void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, double sf, double sg,
+                    double tol, FeasibleDurations& out) {
   const bool unbounded = std::isinf(b);
   const double end = unbounded ? std::max(a, Tc) : b;
   double times[kGrid + 1], fv[kGrid + 1], gv[kGrid + 1];
@@ -373,8 +316,8 @@ void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, dou
 // first cell where both sets overlap, so that finding a minimum duration
 // costs only the evaluations up to it.
 template <typename F, typename G>
-bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, double sf,
-                    double sg, double tol, double& T) {
+bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, double sf, double sg,
+                    double tol, double& T) {
   const bool unbounded = std::isinf(b);
   const double end = unbounded ? std::max(a, Tc) : b;
   const double ftol = 1e-2 * tol;
@@ -428,8 +371,8 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   const MaxContext hi(s, target.v, target.a, l);
   const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
   const double Tv = hi.fastest.duration;
-  const double Tc = std::max({Tv, hi.up.duration + hi.down.duration,
-                              lo.up.duration + lo.down.duration});
+  const double Tc =
+      std::max({Tv, hi.up.duration + hi.down.duration, lo.up.duration + lo.down.duration});
   const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
   const double tau = time_scale(s, target, l);
 
@@ -455,14 +398,13 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   return out.count > 0 && std::isinf(out.hi[out.count - 1]);
 }
 
-bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLimits& l,
-                      double& T) {
+bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLimits& l, double& T) {
   const double D = target.p - s.p;
   const MaxContext hi(s, target.v, target.a, l);
   const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
   const double Tv = hi.fastest.duration;
-  const double Tc = std::max({Tv, hi.up.duration + hi.down.duration,
-                              lo.up.duration + lo.down.duration});
+  const double Tc =
+      std::max({Tv, hi.up.duration + hi.down.duration, lo.up.duration + lo.down.duration});
   const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
   const double tau = time_scale(s, target, l);
   Profile prof;
@@ -482,82 +424,6 @@ bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLim
     }
   }
   return false;
-}
-
-bool velocity_feasible_durations(const AxisState& s, double vf, double af, const AxisLimits& l,
-                                 FeasibleDurations& out) {
-  // Largest and smallest velocity change in T: two ramps meeting at
-  // ap = (a0 + af +- J T) / 2, clipped to a plateau at amax or amin. Both
-  // are piecewise quadratic in T, so the durations where they equal dv are
-  // closed-form roots; between consecutive roots feasibility is constant.
-  const double J = l.jmax, a0 = s.a, dv = vf - s.v;
-  const double cap_hi = (2.0 * l.amax - a0 - af) / J;  // ap reaches amax
-  const double cap_lo = (a0 + af - 2.0 * l.amin) / J;  // ap reaches amin
-  auto dv_max = [&](double T) {
-    if (T <= cap_hi) {
-      const double ap = 0.5 * (a0 + af + J * T);
-      return (2.0 * ap * ap - a0 * a0 - af * af) / (2.0 * J);
-    }
-    return (2.0 * l.amax * l.amax - a0 * a0 - af * af) / (2.0 * J) + l.amax * (T - cap_hi);
-  };
-  auto dv_min = [&](double T) {
-    if (T <= cap_lo) {
-      const double ap = 0.5 * (a0 + af - J * T);
-      return (a0 * a0 + af * af - 2.0 * ap * ap) / (2.0 * J);
-    }
-    return (a0 * a0 + af * af - 2.0 * l.amin * l.amin) / (2.0 * J) + l.amin * (T - cap_lo);
-  };
-  const double Tv = velocity_transfer(s.v, a0, vf, af, l.amax, l.amin, J).duration;
-  const double tol = 1e-10 * (1.0 + std::abs(dv) + (a0 * a0 + af * af) / J);
-  auto feasible = [&](double T) { return dv_min(T) - tol <= dv && dv <= dv_max(T) + tol; };
-
-  double b[6];
-  int nb = 0;
-  auto add = [&](double T) {  // insertion into the sorted breakpoints
-    if (!(T > Tv && std::isfinite(T)) || nb == 6) return;
-    int k = nb++;
-    for (; k > 0 && b[k - 1] > T; --k) b[k] = b[k - 1];
-    b[k] = T;
-  };
-  const double Y = 0.5 * (2.0 * J * dv + a0 * a0 + af * af);  // ap^2 where dv_max = dv
-  if (Y >= 0.0) {
-    for (double ap : {std::sqrt(Y), -std::sqrt(Y)}) {
-      if (ap <= l.amax) add((2.0 * ap - a0 - af) / J);
-    }
-  }
-  add(cap_hi + (dv - (2.0 * l.amax * l.amax - a0 * a0 - af * af) / (2.0 * J)) / l.amax);
-  const double X = 0.5 * (a0 * a0 + af * af - 2.0 * J * dv);  // ap^2 where dv_min = dv
-  if (X >= 0.0) {
-    for (double ap : {std::sqrt(X), -std::sqrt(X)}) {
-      if (ap >= l.amin) add((a0 + af - 2.0 * ap) / J);
-    }
-  }
-  add(cap_lo + (dv - (a0 * a0 + af * af - 2.0 * l.amin * l.amin) / (2.0 * J)) / l.amin);
-
-  // Walk the pieces Tv | (Tv, b0) | b0 | (b0, b1) | ... | (b_last, inf).
-  out.count = 0;
-  bool open = false;
-  auto visit = [&](double T, double at) {
-    const bool in = feasible(at);
-    if (in && !open && out.count < FeasibleDurations::kMaxIntervals) {
-      out.lo[out.count] = T;
-      out.hi[out.count] = kInf;
-      ++out.count;
-      open = true;
-    } else if (!in && open) {
-      out.hi[out.count - 1] = T;
-      open = false;
-    }
-  };
-  visit(Tv, Tv);
-  double prev = Tv;
-  for (int k = 0; k < nb; ++k) {
-    if (b[k] > prev) visit(prev, 0.5 * (prev + b[k]));
-    visit(b[k], b[k]);
-    prev = b[k];
-  }
-  visit(prev, prev + 1.0 + prev);
-  return out.count > 0 && open;
 }
 
 ScalarSample AxisMotion::at(double t) const {
@@ -582,41 +448,6 @@ double fixed_duration_motion(double T, const AxisState& s, const AxisState& targ
   out.weight = w;
   const double reached = w * pu + (1.0 - w) * pl;
   return std::abs(reached - target.p);
-}
-
-bool velocity_fixed_duration(double T, const AxisState& s, double vf, double af,
-                             const AxisLimits& l, Profile& out) {
-  const double J = l.jmax;
-  const Transfer fastest = velocity_transfer(s.v, s.a, vf, af, l.amax, l.amin, J);
-  if (T <= fastest.duration) {
-    if (T < fastest.duration * (1.0 - 1e-12) - 1e-12) return false;
-    out.reset(s.p, s.v, s.a);
-    push_transfer(out, fastest);
-    return true;
-  }
-  // Ramp from a0 to a_p, hold a_p, ramp to af, filling T. The velocity change
-  // dv(a_p) is increasing in a_p (its derivative is the hold time), so bisect.
-  const double dv = vf - s.v;
-  auto change = [&](double ap, double& hold) {
-    const double r1 = std::abs(ap - s.a) / J, r2 = std::abs(af - ap) / J;
-    hold = T - r1 - r2;
-    return 0.5 * (s.a + ap) * r1 + ap * hold + 0.5 * (ap + af) * r2;
-  };
-  double lo = std::max(l.amin, 0.5 * (s.a + af - J * T));
-  double hi = std::min(l.amax, 0.5 * (s.a + af + J * T));
-  double hold = 0.0;
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * (1.0 + std::abs(hi)); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (change(mid, hold) < dv ? lo : hi) = mid;
-  }
-  const double ap = 0.5 * (lo + hi);
-  change(ap, hold);
-  out.reset(s.p, s.v, s.a);
-  out.push(std::abs(ap - s.a) / J, ap >= s.a ? J : -J);
-  out.push(hold, 0.0);
-  out.push(std::abs(af - ap) / J, af >= ap ? J : -J);
-  // Inside a blocked gap no a_p reaches vf: report it.
-  return std::abs(out.v[out.n] - vf) <= 1e-9 * (1.0 + std::abs(vf) + std::abs(s.v));
 }
 
 }  // namespace ganglion::trajectory

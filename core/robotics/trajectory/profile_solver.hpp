@@ -35,7 +35,7 @@
 ///     solve a 2x2 linear system. If the velocity peak of that shape exceeds
 ///     vmax, the maximiser instead reaches (vmax, 0) in minimum time, cruises,
 ///     and leaves (vmax, 0) as late as possible: both transfers are the
-///     minimum-time velocity transfers below. The minimiser is the mirror
+///     minimum-time velocity transfers of velocity_transfer.hpp. The minimiser is the mirror
 ///     image (negate v, a, jerk; swap and negate the limits).
 ///
 /// The time-optimal duration for one DoF is therefore the smallest T >= Tv
@@ -47,8 +47,10 @@
 /// intervals. Once both extremal profiles cruise at their velocity limits
 /// (T >= Tc), Pmax grows with slope vmax > 0 and Pmin falls with slope
 /// vmin < 0, so h is increasing and every longer T is feasible.
-/// feasible_durations() samples f = Pmax - D and g = D - Pmin on a grid over
-/// [Tv, Tc] (quadratically denser near Tv, where the narrow features are),
+/// feasible_durations() first finds (exactly, velocity_transfer.hpp) where
+/// (vf, af) is reachable at all, then on each such interval samples
+/// f = Pmax - D and g = D - Pmin on a grid (12 points spread over the
+/// problem's own time scale, then 12 quadratically spaced up to Tc),
 /// refines the sign changes of each of f and g separately by bracketed root
 /// finding (Illinois), solves their linear tails exactly, and intersects the
 /// two sets. Treating f and g separately matters: each varies slowly, but
@@ -56,55 +58,16 @@
 /// (a DoF that must arrive exactly between "not far enough" and "already
 /// overshooting"). The result is a list of intervals
 /// [lo_0, hi_0], ..., [lo_k, +inf); lo_0 is the minimum duration and the
-/// gaps between intervals are the blocked durations. Durations for which no
-/// profile reaches (vf, af) at all count as blocked too (f = g = -inf). A
+/// gaps between intervals are the blocked durations, including those where
+/// (vf, af) itself is unreachable. A
 /// sign change of f or g inside one grid cell and back can be missed; the
 /// synchroniser verifies every DoF at the chosen duration and moves on if
 /// one fails.
-///
-/// Velocity control (no position target) is the same construction one
-/// order lower: for a duration T the velocity changes that end on af form
-/// the interval [dv_min(T), dv_max(T)] of the two-ramp profiles meeting at
-/// (a0 + af -+ J T) / 2 (clipped to plateaus at amin, amax); its feasible
-/// durations can have a blocked gap too. A feasible T is realised by
-/// ramp -> hold at a_p -> ramp, with a_p found by bisection (the velocity
-/// change is increasing in a_p, and the family spans [dv_min, dv_max]).
 
 #include "robotics/trajectory/profile.hpp"
+#include "robotics/trajectory/velocity_transfer.hpp"
 
 namespace ganglion::trajectory {
-
-/// Limits of one DoF. vmin < 0 < vmax, amin < 0 < amax, jmax > 0.
-struct AxisLimits {
-  double vmax = 0.0;  ///< unit/s
-  double vmin = 0.0;  ///< unit/s
-  double amax = 0.0;  ///< unit/s^2
-  double amin = 0.0;  ///< unit/s^2
-  double jmax = 0.0;  ///< unit/s^3
-};
-
-/// Start or target state of one DoF.
-struct AxisState {
-  double p = 0.0;  ///< position, unit
-  double v = 0.0;  ///< velocity, unit/s
-  double a = 0.0;  ///< acceleration, unit/s^2
-};
-
-/// Three segments (ramp, hold, ramp) of a velocity transfer.
-struct Transfer {
-  double t[3] = {};   ///< durations, s
-  double j[3] = {};   ///< jerks, unit/s^3
-  double duration = 0.0;  ///< s
-};
-
-/// Minimum-time change from (v0, a0) to (v1, a1) with |jerk| <= jmax and
-/// amin <= a <= amax, ignoring position and velocity limits. With
-/// dv = v1 - v0 and dv_direct = (a0 + a1) |a1 - a0| / (2 jmax) the velocity
-/// change of the direct ramp, the shape is up-down (peak
-/// a_p = sqrt((2 J dv + a0^2 + a1^2) / 2)) if dv >= dv_direct, else
-/// down-up; a peak beyond a limit becomes a plateau at the limit.
-Transfer velocity_transfer(double v0, double a0, double v1, double a1, double amax, double amin,
-                           double jmax);
 
 /// The profile of duration T from `start` ending with (vf, af) that ends
 /// furthest in the positive direction. False if no profile of duration T
@@ -114,18 +77,6 @@ bool max_displacement_profile(double T, const AxisState& start, double vf, doubl
 /// Mirror image of max_displacement_profile: ends furthest in the negative direction.
 bool min_displacement_profile(double T, const AxisState& start, double vf, double af,
                               const AxisLimits& lim, Profile& out);
-
-/// Durations at which one DoF can finish: [lo[i], hi[i]], hi[count-1] = +inf.
-struct FeasibleDurations {
-  static constexpr int kMaxIntervals = 8;
-  int count = 0;                   ///< number of intervals
-  double lo[kMaxIntervals] = {};   ///< interval starts, s
-  double hi[kMaxIntervals] = {};   ///< interval ends, s (last is +inf)
-  /// True if T lies in an interval (widened by tol s on either side).
-  bool contains(double T, double tol) const;
-  /// Minimum duration (lo[0]), s.
-  double minimum() const { return lo[0]; }
-};
 
 /// Feasible durations for a position target; false if none was found
 /// (which valid input never produces).
@@ -153,17 +104,5 @@ struct AxisMotion {
 /// below the minimum transfer time.
 double fixed_duration_motion(double T, const AxisState& start, const AxisState& target,
                              const AxisLimits& lim, AxisMotion& out);
-
-/// Velocity interface: durations at which (vf, af) can be reached. Not a
-/// ray either: with a0 and af both large and positive and a small velocity
-/// change, a medium duration forces the acceleration to dip, which adds
-/// velocity, until the dip can go negative.
-bool velocity_feasible_durations(const AxisState& start, double vf, double af,
-                                 const AxisLimits& lim, FeasibleDurations& out);
-
-/// Velocity interface: a profile of duration T >= the minimum transfer time
-/// from `start` to (vf, af). False if T is too short or blocked.
-bool velocity_fixed_duration(double T, const AxisState& start, double vf, double af,
-                             const AxisLimits& lim, Profile& out);
 
 }  // namespace ganglion::trajectory

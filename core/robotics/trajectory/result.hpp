@@ -7,19 +7,21 @@ namespace ganglion::trajectory {
 
 /// Outcome of JerkLimitedOtg::calculate() and update().
 enum class Result : int {
-  kWorking = 0,    ///< trajectory computed (or being followed), not finished yet
-  kFinished = 1,   ///< the target state has been reached
-  kError = -1,     ///< unclassified failure
+  kWorking = 0,                     ///< trajectory computed (or being followed), not finished yet
+  kFinished = 1,                    ///< the target state has been reached
+  kError = -1,                      ///< unclassified failure
   kErrorInvalidInput = -100,        ///< non-finite values, wrong sizes, limits of the wrong sign,
                                     ///< or a state outside its limits
   kErrorTrajectoryDuration = -101,  ///< the synchronised duration exceeds kMaxDuration
-  kErrorUnreachable = -110,  ///< a start or target state from which a limit must be violated
-                             ///< (e.g. accelerating too hard too close to vmax)
-  kErrorSynchronization = -112,  ///< no common duration found (never for valid input)
+  kErrorUnreachable = -110,         ///< a start or target state from which a limit must be violated
+                                    ///< (e.g. accelerating too hard too close to vmax)
+  kErrorSynchronization = -112,     ///< no common duration found (never for valid input)
 };
 
 /// True for the error codes.
-constexpr bool is_error(Result r) { return static_cast<int>(r) < 0; }
+constexpr bool is_error(Result r) {
+  return static_cast<int>(r) < 0;
+}
 
 /// What the target constrains.
 enum class ControlInterface {

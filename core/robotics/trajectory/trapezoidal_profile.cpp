@@ -20,8 +20,9 @@ Lspb TrapezoidalProfile::make(double q0, double qf, double vmax, double amax, do
     throw std::invalid_argument("TrapezoidalProfile: arguments must be finite");
   }
   if (!(vmax > 0.0 && amax > 0.0)) {
-    throw std::invalid_argument("TrapezoidalProfile: expected vmax > 0 and amax > 0, found vmax = " +
-                                std::to_string(vmax) + ", amax = " + std::to_string(amax));
+    throw std::invalid_argument(
+        "TrapezoidalProfile: expected vmax > 0 and amax > 0, found vmax = " + std::to_string(vmax) +
+        ", amax = " + std::to_string(amax));
   }
   const double d = qf - q0;
   const double tmin = trapezoid_min_duration(d, vmax, amax);
@@ -50,10 +51,11 @@ SynchronizedTrapezoid::SynchronizedTrapezoid(const JointVector& q0, const JointV
                                              double duration, double t0) {
   const auto n = q0.size();
   if (qf.size() != n || vmax.size() != n || amax.size() != n || n == 0) {
-    throw std::invalid_argument("SynchronizedTrapezoid: q0, qf, vmax, amax must have the same "
-                                "non-zero size, found " + std::to_string(q0.size()) + ", " +
-                                std::to_string(qf.size()) + ", " + std::to_string(vmax.size()) +
-                                ", " + std::to_string(amax.size()));
+    throw std::invalid_argument(
+        "SynchronizedTrapezoid: q0, qf, vmax, amax must have the same "
+        "non-zero size, found " +
+        std::to_string(q0.size()) + ", " + std::to_string(qf.size()) + ", " +
+        std::to_string(vmax.size()) + ", " + std::to_string(amax.size()));
   }
   double T = duration;
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -59,7 +59,7 @@ class SynchronizedTrapezoid {
   /// Writes positions, velocities, accelerations (n each) at time t (s).
   /// Never allocates.
   void sample(double t, JointVector& q, JointVector& qd, JointVector& qdd) const;
-  double duration() const { return duration_; }  ///< common duration T, s
+  double duration() const { return duration_; }                ///< common duration T, s
   int size() const { return static_cast<int>(axes_.size()); }  ///< number of axes
   /// Profile of axis i.
   const TrapezoidalProfile& axis(int i) const { return axes_[static_cast<std::size_t>(i)]; }

@@ -22,8 +22,8 @@ double uniform(std::mt19937_64& rng, double a, double b) {
 Pose random_pose(std::mt19937_64& rng) {
   Pose p;
   p.position = Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-  p.orientation = Eigen::Quaterniond(uniform(rng, -1, 1), uniform(rng, -1, 1),
-                                     uniform(rng, -1, 1), uniform(rng, -1, 1))
+  p.orientation = Eigen::Quaterniond(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1),
+                                     uniform(rng, -1, 1))
                       .normalized();
   return p;
 }
@@ -49,8 +49,7 @@ TEST_CASE("Cartesian path: endpoints, shortest arc, Eigen slerp, finite differen
     CHECK(path.angle() <= M_PI + 1e-12);
     CHECK(std::abs(path.angle() - angle_between(a.orientation, b.orientation)) < 1e-7);
     const double s = uniform(rng, 0, 1);
-    CHECK(angle_between(path.at(s).pose.orientation, a.orientation.slerp(s, b.orientation)) <
-          1e-7);
+    CHECK(angle_between(path.at(s).pose.orientation, a.orientation.slerp(s, b.orientation)) < 1e-7);
     // Finite differences in s: linear and angular velocity per unit sdot.
     const double h = 1e-6, sc = uniform(rng, 0.1, 0.9);
     const CartesianState m = path.at(sc - h), c = path.at(sc, 1.0, 0.0), p = path.at(sc + h);

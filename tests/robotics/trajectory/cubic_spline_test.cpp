@@ -21,8 +21,8 @@ double uniform(std::mt19937_64& rng, double a, double b) {
 // Dense solve: segment i is c_i0 + c_i1 s + c_i2 s^2 + c_i3 s^3, s = t - t_i.
 // Returns the acceleration 2 c_i2 at every knot (the last from segment n-1).
 std::vector<double> dense_knot_accelerations(const std::vector<double>& t,
-                                             const std::vector<double>& q, bool clamped,
-                                             double v0, double vn) {
+                                             const std::vector<double>& q, bool clamped, double v0,
+                                             double vn) {
   const int n = static_cast<int>(t.size()) - 1;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4 * n, 4 * n);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(4 * n);
@@ -112,8 +112,8 @@ TEST_CASE("cubic spline reproduces a cubic exactly when clamped with its end vel
 }
 
 TEST_CASE("quintic via-point spline meets every via state") {
-  std::vector<ViaPoint> pts{{0.0, {0, 0, 0}}, {1.0, {1, 0.5, -0.2}}, {2.5, {0.2, -0.3, 0.1}},
-                            {3.0, {0.5, 0, 0}}};
+  std::vector<ViaPoint> pts{
+      {0.0, {0, 0, 0}}, {1.0, {1, 0.5, -0.2}}, {2.5, {0.2, -0.3, 0.1}}, {3.0, {0.5, 0, 0}}};
   QuinticSpline s(pts);
   for (const auto& p : pts) {
     const ScalarSample x = s.sample(p.time);
@@ -123,7 +123,8 @@ TEST_CASE("quintic via-point spline meets every via state") {
   }
   for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
     const ScalarSample l = s.sample(pts[i].time - 1e-9), r = s.sample(pts[i].time + 1e-9);
-    CHECK(std::abs(l.acceleration - r.acceleration) < 3e-9 * (1 + std::abs(l.jerk) + std::abs(r.jerk)));
+    CHECK(std::abs(l.acceleration - r.acceleration) <
+          3e-9 * (1 + std::abs(l.jerk) + std::abs(r.jerk)));
   }
   CHECK_THROWS_AS(CubicSpline({0.0, 0.0}, {1.0, 2.0}), std::invalid_argument);
   CHECK_THROWS_AS(QuinticSpline({pts[0]}), std::invalid_argument);

@@ -26,7 +26,8 @@ double single_dof_duration(const InputParameter<>& in, int i, Result& r) {
   one.max_velocity[0] = in.max_velocity[i];
   one.max_acceleration[0] = in.max_acceleration[i];
   one.max_jerk[0] = in.max_jerk[i];
-  if (in.min_velocity) one.min_velocity = InputParameter<1>::Vector::Constant((*in.min_velocity)[i]);
+  if (in.min_velocity)
+    one.min_velocity = InputParameter<1>::Vector::Constant((*in.min_velocity)[i]);
   if (in.min_acceleration) {
     one.min_acceleration = InputParameter<1>::Vector::Constant((*in.min_acceleration)[i]);
   }

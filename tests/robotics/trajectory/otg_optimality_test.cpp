@@ -7,9 +7,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <iomanip>
 #include <random>
 #include <vector>
-#include <iomanip>
 
 #include "otg_test_support.hpp"
 #include "support/test_options.hpp"
@@ -45,7 +45,7 @@ double s_curve_duration(double d, double V, double A, double J) {
   auto t_acc = [&](double vp) { return vp >= A * A / J ? vp / A + A / J : 2 * std::sqrt(vp / J); };
   if (d >= V * t_acc(V)) return 2 * t_acc(V) + (d - V * t_acc(V)) / V;
   double vp = A * (-A / J + std::sqrt(A * A / (J * J) + 4 * d / A)) / 2;  // vp^2/A + vp A/J = d
-  if (vp < A * A / J) vp = std::cbrt(d * d * J / 4);                        // 2 vp^1.5 / sqrt(J) = d
+  if (vp < A * A / J) vp = std::cbrt(d * d * J / 4);                      // 2 vp^1.5 / sqrt(J) = d
   return 2 * t_acc(vp);
 }
 
@@ -192,7 +192,8 @@ TEST_CASE("full-state minimum time equals a brute-force search over switching ti
     // The search must find the generator's optimum, and nothing faster.
     CHECK(brute >= T * (1 - 1e-7));
     if (brute < T * (1 - 1e-7)) {
-      MESSAGE(std::setprecision(17) << "AxisState s{0, " << v0 << ", " << a0 << "}, t{" << D << ", " << vf << ", " << af << "}; J=" << J);
+      MESSAGE(std::setprecision(17) << "AxisState s{0, " << v0 << ", " << a0 << "}, t{" << D << ", "
+                                    << vf << ", " << af << "}; J=" << J);
     }
     if (std::isfinite(brute)) {
       ++compared;

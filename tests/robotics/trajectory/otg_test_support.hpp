@@ -51,9 +51,9 @@ void random_problem(Rng& r, int n, InputParameter<N>& in, bool full_state = true
     if (!asymmetric) {
       in.current_position[i] = r.U(-8, 8);
       double v = full_state ? vmax * r.U(-1, 1) : 0.0;
-      double a = full_state ? std::min(amax, std::sqrt(2 * jmax * (vmax - std::abs(v)))) *
-                                  r.U(-1, 1)
-                            : 0.0;
+      double a = full_state
+                     ? std::min(amax, std::sqrt(2 * jmax * (vmax - std::abs(v)))) * r.U(-1, 1)
+                     : 0.0;
       in.current_velocity[i] = v;
       in.current_acceleration[i] = a;
       in.target_position[i] = r.U(-8, 8);
@@ -88,8 +88,7 @@ void check_trajectory(const InputParameter<N>& in, const Trajectory<N>& traj, in
   const double T = traj.duration();
   typename InputParameter<N>::Vector p, v, a, j;
   for (int i = 0; i < n; ++i) {
-    const double vmax = in.max_velocity[i], amax = in.max_acceleration[i],
-                 jmax = in.max_jerk[i];
+    const double vmax = in.max_velocity[i], amax = in.max_acceleration[i], jmax = in.max_jerk[i];
     const double vmin = in.min_velocity ? (*in.min_velocity)[i] : -vmax;
     const double amin = in.min_acceleration ? (*in.min_acceleration)[i] : -amax;
     for (int k = 0; k <= samples; ++k) {
