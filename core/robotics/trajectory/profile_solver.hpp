@@ -35,8 +35,9 @@
 ///     solve a 2x2 linear system. If the velocity peak of that shape exceeds
 ///     vmax, the maximiser instead reaches (vmax, 0) in minimum time, cruises,
 ///     and leaves (vmax, 0) as late as possible: both transfers are the
-///     minimum-time velocity transfers of velocity_transfer.hpp. The minimiser is the mirror
-///     image (negate v, a, jerk; swap and negate the limits).
+///     minimum-time velocity transfers of velocity_transfer.hpp. The
+///     minimiser is the mirror image (negate v, a, jerk; swap and negate the
+///     limits).
 ///
 /// The time-optimal duration for one DoF is therefore the smallest T >= Tv
 /// (Tv: the minimum time to reach (vf, af) at all) with
@@ -59,10 +60,15 @@
 /// overshooting"). The result is a list of intervals
 /// [lo_0, hi_0], ..., [lo_k, +inf); lo_0 is the minimum duration and the
 /// gaps between intervals are the blocked durations, including those where
-/// (vf, af) itself is unreachable. A
-/// sign change of f or g inside one grid cell and back can be missed; the
-/// synchroniser verifies every DoF at the chosen duration and moves on if
-/// one fails.
+/// (vf, af) itself is unreachable.
+///
+/// Known limitation: a sign change of f or g and back inside one grid cell
+/// is missed. The result is then still a valid trajectory (the synchroniser
+/// checks every DoF at the chosen duration exactly and moves on if one
+/// fails), but not the fastest one. The optimality test's brute force finds
+/// this in about 1 of 10^4 problems with far-away limits (features much
+/// narrower than Tc); the re-planning tests have not shown it on the
+/// benchmark distribution.
 
 #include "robotics/trajectory/profile.hpp"
 #include "robotics/trajectory/velocity_transfer.hpp"
