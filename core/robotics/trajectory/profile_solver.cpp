@@ -331,32 +331,49 @@ bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, dou
   const int m = fill_grid(a, end, tau, times);
   auto neg_f = [&](double x) { return -f(x); };
   auto neg_g = [&](double x) { return -g(x); };
+  bool g_known = true;  // g is evaluated only in cells where f is non-negative somewhere
   for (int k = 1; k <= m; ++k) {
     const double t1 = times[k];
-    const double f1 = f(t1), g1 = g(t1);
     const double floor1 = (k == m && !unbounded) ? -tol : 0.0;
-    const bool fin1 = f1 >= floor1, gin1 = g1 >= floor1;
-    // Where f and g enter or leave their non-negative sets inside the cell.
-    double rf = t0, rg = t0;
-    if (fin1 && !fin) rf = f0 >= 0.0 ? t0 : bracketed_root(f, t0, t1, f0, f1, ftol);
-    if (!fin1 && fin) rf = f0 > 0.0 ? bracketed_root(neg_f, t0, t1, -f0, -f1, ftol) : t0;
-    if (gin1 && !gin) rg = g0 >= 0.0 ? t0 : bracketed_root(g, t0, t1, g0, g1, ftol);
-    if (!gin1 && gin) rg = g0 > 0.0 ? bracketed_root(neg_g, t0, t1, -g0, -g1, ftol) : t0;
-    if (fin1 && gin1) {
-      T = std::max(fin ? t0 : rf, gin ? t0 : rg);
-      return true;
+    const double f1 = f(t1);
+    const bool fin1 = f1 >= floor1;
+    if (fin || fin1) {
+      if (!g_known) {
+        g0 = g(t0);
+        gin = g0 >= 0.0;
+        g_known = true;
+      }
+      const double g1 = g(t1);
+      const bool gin1 = g1 >= floor1;
+      if (gin || gin1) {
+        // Where f and g enter or leave their non-negative sets in the cell.
+        double rf = t0, rg = t0;
+        if (fin1 && !fin) rf = f0 >= 0.0 ? t0 : bracketed_root(f, t0, t1, f0, f1, ftol);
+        if (!fin1 && fin) rf = f0 > 0.0 ? bracketed_root(neg_f, t0, t1, -f0, -f1, ftol) : t0;
+        if (gin1 && !gin) rg = g0 >= 0.0 ? t0 : bracketed_root(g, t0, t1, g0, g1, ftol);
+        if (!gin1 && gin) rg = g0 > 0.0 ? bracketed_root(neg_g, t0, t1, -g0, -g1, ftol) : t0;
+        if (fin1 && gin1) {
+          T = std::max(fin ? t0 : rf, gin ? t0 : rg);
+          return true;
+        }
+        if (fin1 && !fin && gin && !gin1 && rf <= rg) {  // f enters before g leaves
+          T = rf;
+          return true;
+        }
+        if (gin1 && !gin && fin && !fin1 && rg <= rf) {  // g enters before f leaves
+          T = rg;
+          return true;
+        }
+      }
+      g0 = g1;
+      gin = gin1;
+    } else {
+      g_known = false;
     }
-    if (fin1 && !fin && gin && !gin1 && rf <= rg) {  // f enters before g leaves
-      T = rf;
-      return true;
-    }
-    if (gin1 && !gin && fin && !fin1 && rg <= rf) {  // g enters before f leaves
-      T = rg;
-      return true;
-    }
-    t0 = t1, f0 = f1, g0 = g1, fin = fin1, gin = gin1;
+    t0 = t1, f0 = f1, fin = fin1;
   }
   if (!unbounded) return false;
+  if (!g_known) g0 = g(end);
   T = end;
   if (f0 < 0.0) T = std::max(T, end - f0 / sf);
   if (g0 < 0.0) T = std::max(T, end - g0 / sg);
