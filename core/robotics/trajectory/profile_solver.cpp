@@ -194,9 +194,10 @@ bool min_displacement_profile(double T, const AxisState& s, double vf, double af
 
 namespace {
 
-// Grid over [a, end]: kLocal points spaced uniformly over the problem's own
-// time scale tau (where the narrow features of f and g live when the limits
-// are far away), then the rest quadratically denser towards a, up to end.
+// Grid over [a, end]: kLocal points over 1.5 times the problem's own time
+// scale tau (where the narrow features of f and g live when the limits are
+// far away), then the rest up to end, each part quadratically denser
+// towards its start.
 // Writes times[0..m] (times[0] = a, times[m] = end) and returns m.
 constexpr int kLocal = 12;
 int fill_grid(double a, double end, double tau, double* times) {
@@ -205,7 +206,10 @@ int fill_grid(double a, double end, double tau, double* times) {
   int m = 0;
   const double local_end = a + 1.5 * tau;
   if (local_end < end) {
-    for (int k = 1; k <= kLocal; ++k) times[++m] = a + (local_end - a) * k / kLocal;
+    for (int k = 1; k <= kLocal; ++k) {
+      const double x = static_cast<double>(k) / kLocal;
+      times[++m] = a + (local_end - a) * x * x;
+    }
   }
   const double from = times[m];
   const int rest = kGrid - m;

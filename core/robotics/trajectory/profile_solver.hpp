@@ -50,8 +50,8 @@
 /// vmin < 0, so h is increasing and every longer T is feasible.
 /// feasible_durations() first finds (exactly, velocity_transfer.hpp) where
 /// (vf, af) is reachable at all, then on each such interval samples
-/// f = Pmax - D and g = D - Pmin on a grid (12 points spread over the
-/// problem's own time scale, then 12 quadratically spaced up to Tc),
+/// f = Pmax - D and g = D - Pmin on a grid (12 points over the problem's
+/// own time scale, 12 more up to Tc, each part quadratically spaced),
 /// refines the sign changes of each of f and g separately by bracketed root
 /// finding (Illinois), solves their linear tails exactly, and intersects the
 /// two sets. Treating f and g separately matters: each varies slowly, but
