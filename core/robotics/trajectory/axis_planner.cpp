@@ -206,7 +206,7 @@ Result plan(const PlanRequest& req, AxisPlan* axes, double& duration) {
   // Candidate durations: the lower bound and every interval start above it.
   double lower = req.minimum_duration;
   for (int i = 0; i < req.n; ++i) lower = std::max(lower, fd[i].minimum());
-  double cand[kMaxJoints * FeasibleDurations::kMaxIntervals + 1];
+  double cand[kMaxJoints * FeasibleDurations::kMaxIntervals + 2];
   int nc = 0;
   cand[nc++] = lower;
   for (int i = 0; i < req.n; ++i) {
@@ -214,6 +214,10 @@ Result plan(const PlanRequest& req, AxisPlan* axes, double& duration) {
       if (fd[i].lo[k] > lower) cand[nc++] = fd[i].lo[k];
     }
   }
+  // Last resort, exact: a duration from which every DoF is surely feasible.
+  double guaranteed = lower;
+  for (int i = 0; i < req.n; ++i) guaranteed = std::max(guaranteed, fd[i].guaranteed);
+  cand[nc++] = guaranteed;
   std::sort(cand, cand + nc);
   for (int c = 0; c < nc; ++c) {
     const double T = cand[c];

@@ -416,6 +416,17 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   for (int k = 0; k < reach.count; ++k) {
     scan_intervals(f, g, reach.lo[k], reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, out);
   }
+  // Beyond both Tc and the start of the last reachable interval, f and g are
+  // linear and increasing: from their roots on, every duration works.
+  double end = std::max(Tc, reach.lo[reach.count - 1]);
+  double fe = f(end), ge = g(end);
+  if (!std::isfinite(fe) || !std::isfinite(ge)) {  // on the reachability boundary
+    end += 1e-9 * (1.0 + end);
+    fe = f(end);
+    ge = g(end);
+  }
+  out.guaranteed = end + std::max({0.0, -fe / l.vmax, ge < 0.0 ? ge / l.vmin : 0.0});
+  if (!std::isfinite(out.guaranteed)) return false;
   return out.count > 0 && std::isinf(out.hi[out.count - 1]);
 }
 

@@ -137,6 +137,7 @@ bool velocity_feasible_durations(const AxisState& s, double vf, double af, const
     prev = b[k];
   }
   visit(prev, prev + 1.0 + prev);
+  out.guaranteed = out.count > 0 ? out.lo[out.count - 1] : kInf;
   return out.count > 0 && open;
 }
 

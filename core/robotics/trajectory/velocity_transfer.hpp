@@ -56,6 +56,9 @@ struct FeasibleDurations {
   int count = 0;                  ///< number of intervals
   double lo[kMaxIntervals] = {};  ///< interval starts, s
   double hi[kMaxIntervals] = {};  ///< interval ends, s (last is +inf)
+  /// A duration from which every longer one is certainly feasible, found
+  /// without the grid (the exact linear tail beyond Tc), s.
+  double guaranteed = 0.0;
   /// True if T lies in an interval (widened by tol s on either side).
   bool contains(double T, double tol) const;
   /// Minimum duration (lo[0]), s.
