@@ -56,6 +56,13 @@ void run_random_suite(std::uint64_t seed, std::uint64_t count, bool full_state, 
     }
     ++working;
     check_trajectory(in, traj, samples, st);
+    // Finishing together: every DoF's own motion lasts the common duration.
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(traj.axis(i).motion.duration() - traj.duration()) >
+          1e-9 * (1 + traj.duration())) {
+        CHECK(traj.axis(i).motion.duration() == doctest::Approx(traj.duration()));
+      }
+    }
     // Synchronised: every DoF ends at the common duration (checked above),
     // which is never earlier than any DoF's own minimum and, when larger than
     // all of them, is so because the slowest time is blocked for some DoF.
