@@ -1,30 +1,8 @@
 #include "robotics/trajectory/profile.hpp"
 
 #include <algorithm>
-#include <cassert>
 
 namespace ganglion::trajectory {
-
-void Profile::reset(double p0, double v0, double a0) {
-  n = 0;
-  duration = 0.0;
-  p[0] = p0;
-  v[0] = v0;
-  a[0] = a0;
-}
-
-void Profile::push(double dt, double jk) {
-  assert(n < kMaxSegments);
-  dt = std::max(dt, 0.0);
-  t[n] = dt;
-  j[n] = jk;
-  const ScalarSample e = integrate(p[n], v[n], a[n], jk, dt);
-  p[n + 1] = e.position;
-  v[n + 1] = e.velocity;
-  a[n + 1] = e.acceleration;
-  duration += dt;
-  ++n;
-}
 
 ScalarSample Profile::at(double time) const {
   if (time <= 0.0) {

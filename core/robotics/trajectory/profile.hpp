@@ -4,6 +4,8 @@
 /// of constant jerk, and the blend of two such profiles that time
 /// synchronisation uses.
 
+#include <cassert>
+
 #include "robotics/trajectory/scalar_sample.hpp"
 
 namespace ganglion::trajectory {
@@ -23,10 +25,27 @@ struct Profile {
   double duration = 0.0;            ///< sum of t, s
 
   /// Clears the segments and sets the start state.
-  void reset(double p0, double v0, double a0);
+  void reset(double p0, double v0, double a0) {
+    n = 0;
+    duration = 0.0;
+    p[0] = p0;
+    v[0] = v0;
+    a[0] = a0;
+  }
   /// Appends a segment of duration dt (clamped at 0) and jerk jk, integrating
-  /// the state to its end. At most kMaxSegments in total.
-  void push(double dt, double jk);
+  /// the state to its end. At most kMaxSegments in total. Inline: the solver
+  /// builds thousands of profiles per plan.
+  void push(double dt, double jk) {
+    assert(n < kMaxSegments);
+    dt = dt > 0.0 ? dt : 0.0;
+    t[n] = dt;
+    j[n] = jk;
+    p[n + 1] = p[n] + dt * (v[n] + dt * (0.5 * a[n] + dt * jk * (1.0 / 6.0)));
+    v[n + 1] = v[n] + dt * (a[n] + 0.5 * dt * jk);
+    a[n + 1] = a[n] + dt * jk;
+    duration += dt;
+    ++n;
+  }
   /// State at time t (s) since the start; beyond the end the final state is
   /// extrapolated with zero jerk, before the start the initial state is held.
   ScalarSample at(double t) const;
