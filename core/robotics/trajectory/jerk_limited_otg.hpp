@@ -25,7 +25,11 @@
 ///     is collinear (phase sync), or each DoF alone (none).
 ///  4. Each DoF's motion of that duration is the blend of its two extremal
 ///     profiles that ends exactly on target; the slowest DoF's is extremal,
-///     hence time-optimal.
+///     hence time-optimal (up to the grid limitation documented in
+///     profile_solver.hpp, which can only make a plan longer, never invalid).
+///  The non-limiting DoFs' blends are valid but not unique: re-planning from
+///  an intermediate state can choose a different (equally valid) shape for
+///  them; a one-DoF or phase-synchronised plan re-plans onto itself.
 
 #include "robotics/trajectory/axis_planner.hpp"
 #include "robotics/trajectory/input_parameter.hpp"
