@@ -12,6 +12,9 @@ namespace {
 // Tolerance for states sitting on a limit after a previous cycle's rounding.
 constexpr double kStateTol = 1e-9;
 
+// Accepted end error of the fast path, in units of position_tolerance().
+constexpr double kEdgeSlack = 10.0;
+
 bool finite(const AxisState& s) {
   return std::isfinite(s.p) && std::isfinite(s.v) && std::isfinite(s.a);
 }
@@ -132,7 +135,7 @@ Result validate(const PlanRequest& req) {
 Result plan(const PlanRequest& req, AxisPlan* axes, double& duration) {
   auto misses = [&](int i, double miss) {
     const double D = req.target[i].p - req.start[i].p;
-    return !(miss <= 1e-9 * (1.0 + std::abs(D)));
+    return !(miss <= position_tolerance(D));
   };
   // Fast path: each DoF's minimum duration only, then every DoF directly at
   // the common duration. Most problems end here; a DoF for which that
@@ -153,17 +156,40 @@ Result plan(const PlanRequest& req, AxisPlan* axes, double& duration) {
     }
     if (tmin[i] >= tmin[slowest]) slowest = i;
   }
+  double T = req.minimum_duration;
+  for (int i = 0; i < req.n; ++i) T = std::max(T, tmin[i]);
+  if (req.hint > 0.0 && req.hint < T && req.hint >= req.minimum_duration &&
+      req.synchronization != Synchronization::kNone) {
+    // The hint is earlier than the computed minimum: some DoF's window at
+    // the hint was missed. Take it if every DoF fits there.
+    bool ok = true;
+    for (int i = 0; i < req.n && ok; ++i) {
+      ok = build_axis(req, i, req.hint, axes[i]) <=
+           kEdgeSlack * position_tolerance(req.target[i].p - req.start[i].p);
+    }
+    if (ok) {
+      duration = req.hint;
+      if (req.synchronization == Synchronization::kPhase && req.n > 1 &&
+          req.interface == ControlInterface::kPosition) {
+        try_phase_sync(req, slowest, axes);
+      }
+      return Result::kWorking;
+    }
+  }
   {
     bool ok = true;
-    double T = req.minimum_duration;
-    for (int i = 0; i < req.n; ++i) T = std::max(T, tmin[i]);
     if (T > kMaxDuration) return Result::kErrorTrajectoryDuration;
     duration = 0.0;
     for (int i = 0; i < req.n && ok; ++i) {
       const double Ti = req.synchronization == Synchronization::kNone
                             ? std::max(tmin[i], req.minimum_duration)
                             : T;
-      ok = !misses(i, build_axis(req, i, Ti, axes[i]));
+      // A DoF that follows an earlier plan of this duration can sit on the
+      // edge of its feasible set, short of its target by rounding that the
+      // re-planning cycles have accumulated; accept such a DoF here (with
+      // its tiny end error) rather than fall back to a much later duration.
+      ok = build_axis(req, i, Ti, axes[i]) <=
+           kEdgeSlack * position_tolerance(req.target[i].p - req.start[i].p);
       duration = std::max(duration, Ti);
     }
     if (ok) {

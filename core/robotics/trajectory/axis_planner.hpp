@@ -53,6 +53,14 @@ struct PlanRequest {
   ControlInterface interface = ControlInterface::kPosition;
   Synchronization synchronization = Synchronization::kTime;
   double minimum_duration = 0.0;  ///< s
+  /// Remaining duration of the trajectory being followed (s), or <= 0. When
+  /// re-planning from a state on that trajectory, this duration is feasible
+  /// for every DoF (its remainder is a witness) and, if the targets did not
+  /// change, optimal; plan() tries it when it is earlier than the computed
+  /// minimum. Near the end of a motion a non-limiting DoF's feasible window
+  /// shrinks to a sliver that the grid can miss; the hint keeps re-planning
+  /// on the synchronised duration.
+  double hint = 0.0;
 };
 
 /// Checks the request. kErrorInvalidInput for non-finite values, limits of

@@ -51,6 +51,12 @@ class JerkLimitedOtg {
 
   /// Plans the trajectory for `in` from scratch. Never allocates or throws.
   Result calculate(const InputParameter<N>& in, Trajectory<N>& traj) const {
+    return calculate(in, traj, 0.0);
+  }
+
+  /// As calculate(in, traj), also trying the duration `hint` (s): the
+  /// remaining duration of a trajectory whose current state `in` holds.
+  Result calculate(const InputParameter<N>& in, Trajectory<N>& traj, double hint) const {
     const int n = in.dofs();
     if (n < 1 || n > kCapacity || (N != Eigen::Dynamic && n != N)) {
       return Result::kErrorInvalidInput;
@@ -87,6 +93,7 @@ class JerkLimitedOtg {
     req.interface = in.control_interface;
     req.synchronization = in.synchronization;
     req.minimum_duration = in.minimum_duration;
+    req.hint = hint;
     const Result valid = validate(req);
     if (is_error(valid)) return valid;
     double duration = 0.0;
@@ -103,7 +110,8 @@ class JerkLimitedOtg {
   /// is then unchanged). Never allocates or throws.
   Result update(const InputParameter<N>& in, OutputParameter<N>& out) {
     if (!has_last_ || in != last_) {
-      const Result r = calculate(in, out.trajectory);
+      const double hint = has_last_ ? out.trajectory.duration() - out.time : 0.0;
+      const Result r = calculate(in, out.trajectory, hint);
       if (is_error(r)) return r;
       last_ = in;
       has_last_ = true;

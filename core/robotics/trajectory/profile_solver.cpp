@@ -94,14 +94,16 @@ template <typename F>
 double bracketed_root(F&& fun, double lo, double hi, double flo, double fhi, double ftol) {
   int side = 0;
   for (int it = 0; it < 100; ++it) {
-    if (hi - lo <= 1e-15 * (1.0 + hi)) break;
+    if (hi - lo <= 1e-14 * (1.0 + hi)) break;
     double x = 0.5 * (lo + hi);
     if (std::isfinite(flo) && std::isfinite(fhi)) {
       const double xs = hi - fhi * (hi - lo) / (fhi - flo);
       if (xs > lo && xs < hi) x = xs;
     }
     const double fx = fun(x);
-    if (std::abs(fx) <= ftol) return x;
+    // Converged in value and, when the function is flat, in time as well: a
+    // duration error would otherwise drift across re-planning cycles.
+    if (fx == 0.0 || (std::abs(fx) <= ftol && hi - lo <= 1e-9 * (1.0 + hi))) return x;
     if (fx >= 0.0) {
       hi = x;
       fhi = fx;
@@ -145,7 +147,7 @@ bool max_profile(const MaxContext& c, double T, Profile& out) {
   const double J = l.jmax, af = c.af;
   // At the minimum transfer time the profile is unique: the transfer itself
   // (the three-ramp formulas degenerate there, S -> 0).
-  if (T <= c.fastest.duration * (1.0 + 1e-12) + 1e-12) {
+  if (T <= c.fastest.duration * (1.0 + 1e-9) + 1e-10) {
     if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-12) return false;
     out.reset(s.p, s.v, s.a);
     append(out, c.fastest);
@@ -394,7 +396,7 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   const double Tv = hi.fastest.duration;
   const double Tc =
       std::max({Tv, hi.up.duration + hi.down.duration, lo.up.duration + lo.down.duration});
-  const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
+  const double ptol = position_tolerance(D);
   const double tau = time_scale(s, target, l);
 
   // f(T) = Pmax(T) - D and g(T) = D - Pmin(T); the minimiser is the mirrored
@@ -437,7 +439,7 @@ bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLim
   const double Tv = hi.fastest.duration;
   const double Tc =
       std::max({Tv, hi.up.duration + hi.down.duration, lo.up.duration + lo.down.duration});
-  const double ptol = 1e-10 * (1.0 + std::abs(D) + std::abs(s.v) * Tv);
+  const double ptol = position_tolerance(D);
   const double tau = time_scale(s, target, l);
   Profile prof;
   auto f = [&](double t) {

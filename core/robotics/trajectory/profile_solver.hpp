@@ -75,6 +75,15 @@
 
 namespace ganglion::trajectory {
 
+/// Final-position tolerance (unit) for a DoF moving a distance D: a plan is
+/// accepted when it ends this close to its target. The same bound decides
+/// whether a single-point feasible duration (where the extremal profiles
+/// coincide) counts, so a state that lies on an accepted plan is always
+/// accepted again when re-planned from.
+inline double position_tolerance(double D) {
+  return 5e-10 * (1.0 + (D < 0.0 ? -D : D));
+}
+
 /// The profile of duration T from `start` ending with (vf, af) that ends
 /// furthest in the positive direction. False if no profile of duration T
 /// reaches (vf, af) (T below the minimum transfer time).

@@ -21,7 +21,7 @@ Transfer velocity_transfer(double v0, double a0, double v1, double a1, double am
   // needs a peak beyond |a0|, see velocity_feasible_durations), so a state
   // that is a direct ramp up to rounding must be treated as exactly one:
   // otherwise re-planning at the end of a trajectory would find the jump.
-  if (std::abs(dv - dv_direct) <= 1e-12 * (1.0 + std::abs(v0) + std::abs(v1))) {
+  if (std::abs(dv - dv_direct) <= 1e-10 * (1.0 + std::abs(v0) + std::abs(v1))) {
     tr.t[0] = std::abs(a1 - a0) / J;
     tr.j[0] = a1 >= a0 ? J : -J;
     tr.duration = tr.t[0];
