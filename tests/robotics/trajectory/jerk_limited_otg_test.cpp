@@ -320,6 +320,47 @@ TEST_CASE("re-planning every 1 ms while following its own output reproduces the 
   CHECK(worst_end < 1e-8);
 }
 
+TEST_CASE("re-planning a time-synchronised motion every 1 ms stays valid and reaches the target") {
+  // Non-collinear DoFs: the non-limiting DoFs' blends are not unique, so the
+  // re-planned motion need not reproduce the one-shot plan; it must stay
+  // within the limits and end on the target. How often it keeps the one-shot
+  // duration is reported (near the end a non-limiting DoF's window can
+  // shrink below what the duration search resolves; see jerk_limited_otg.hpp).
+  Rng rng(ganglion::test::options().seed + 11);
+  const int problems = static_cast<int>(ganglion::test::count_or(200) / 20 + 8);
+  int kept = 0;
+  double worst_limit = 0, worst_end = 0;
+  for (int k = 0; k < problems; ++k) {
+    InputParameter<> in;
+    random_problem(rng, 3, in, true, false);
+    const InputParameter<> start = in;
+    JerkLimitedOtg<> otg(0.001);
+    Trajectory<> once;
+    REQUIRE(otg.calculate(in, once) == Result::kWorking);
+    OutputParameter<> out;
+    int cycles = 0;
+    Result r = Result::kWorking;
+    while ((r = otg.update(in, out)) == Result::kWorking && cycles < 1000000) {
+      ++cycles;
+      for (int i = 0; i < 3; ++i) {
+        worst_limit = std::max({worst_limit, std::abs(out.new_velocity[i]) - in.max_velocity[i],
+                                std::abs(out.new_acceleration[i]) - in.max_acceleration[i],
+                                std::abs(out.new_jerk[i]) - in.max_jerk[i]});
+      }
+      out.pass_to_input(in);
+    }
+    REQUIRE(r == Result::kFinished);
+    InputParameter<>::Vector p, v, a;
+    out.trajectory.at_time(out.trajectory.duration(), p, v, a);
+    worst_end = std::max(worst_end, (p - start.target_position).cwiseAbs().maxCoeff());
+    if (std::abs(0.001 * (cycles + 1) - once.duration()) <= 0.0011) ++kept;
+  }
+  MESSAGE("time-synchronised re-planning kept the one-shot duration in " << kept << " of "
+                                                                         << problems);
+  CHECK(worst_limit <= 1e-9);
+  CHECK(worst_end <= 1e-8);
+}
+
 TEST_CASE("update() allocates nothing") {
   if (!ganglion::test::allocation_counting_available()) {
     MESSAGE("allocation counting is unavailable in sanitizer builds");
