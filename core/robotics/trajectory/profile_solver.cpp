@@ -13,7 +13,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kGrid = 24;
 
 // Relative tolerance on accelerations when choosing the extremal shape.
-constexpr double kShapeTol = 1e-9;
+constexpr double kShapeTol = 1e-8;
 
 // The mirrored problem: negate states, swap and negate the limits.
 AxisLimits mirror(const AxisLimits& l) {
@@ -148,7 +148,7 @@ bool max_profile(const MaxContext& c, double T, Profile& out) {
   // At the minimum transfer time the profile is unique: the transfer itself
   // (the three-ramp formulas degenerate there, S -> 0).
   if (T <= c.fastest.duration * (1.0 + 1e-9) + 1e-10) {
-    if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-12) return false;
+    if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-10) return false;
     out.reset(s.p, s.v, s.a);
     append(out, c.fastest);
     return true;
