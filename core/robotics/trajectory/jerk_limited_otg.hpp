@@ -34,7 +34,7 @@
 ///  almost always; near the end of a motion a non-limiting DoF's feasible
 ///  window can shrink below what the duration search resolves, and the
 ///  re-planned motion then finishes later (still within limits and on
-///  target): 7 of 100 random 3-DoF motions of the benchmark distribution,
+///  target): 3 of 100 random 3-DoF motions of the benchmark distribution,
 ///  re-planned every 1 ms, in our runs. One-DoF and phase-synchronised
 ///  motions re-plan onto themselves (tested).
 

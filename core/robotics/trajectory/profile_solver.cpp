@@ -147,8 +147,8 @@ bool max_profile(const MaxContext& c, double T, Profile& out) {
   const double J = l.jmax, af = c.af;
   // At the minimum transfer time the profile is unique: the transfer itself
   // (the three-ramp formulas degenerate there, S -> 0).
-  if (T <= c.fastest.duration * (1.0 + 1e-9) + 1e-10) {
-    if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-10) return false;
+  if (T <= c.fastest.duration * (1.0 + 1e-9) + 1e-9) {
+    if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-9) return false;
     out.reset(s.p, s.v, s.a);
     append(out, c.fastest);
     return true;
