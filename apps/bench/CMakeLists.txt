@@ -34,3 +34,6 @@ target_include_directories(ganglion-bench-kinematics SYSTEM PRIVATE ${orocos_kdl
 target_include_directories(ganglion-bench-kinematics PRIVATE ${PROJECT_SOURCE_DIR}/tests/robotics/kinematics)
 target_compile_definitions(ganglion-bench-kinematics PRIVATE
   GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
+
+# The jerk-limited generator's calculation time on the issue's seeded distribution.
+ganglion_add_benchmark(NAME ganglion-bench-trajectory SOURCES trajectory_bench.cpp LIBS ganglion::robotics)

@@ -3,7 +3,7 @@
 #
 # A shared library: the model loaders link urdfdom and yaml-cpp PRIVATE, so a
 # consumer needs only Eigen. Each area adds its sources from its own
-# CMakeLists.txt (model/, math/, kinematics/).
+# CMakeLists.txt (math/, model/, kinematics/, trajectory/).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -23,6 +23,7 @@ ganglion_strict_warnings(ganglion_robotics)
 add_subdirectory(math)
 add_subdirectory(model)
 add_subdirectory(kinematics)
+add_subdirectory(trajectory)
 
 install(TARGETS ganglion_robotics EXPORT ganglionTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
