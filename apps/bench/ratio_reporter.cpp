@@ -73,9 +73,13 @@ int run_benchmarks(int argc, char** argv) {
   }
   static char reps[] = "--benchmark_repetitions=5";
   static char aggr[] = "--benchmark_report_aggregates_only=true";
+  // Repetitions of all cases interleaved at random, so that ganglion and
+  // its peer see the same machine load on these shared cores.
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
   if (!has_reps) {
     args.push_back(reps);
     args.push_back(aggr);
+    args.push_back(interleave);
   }
   int n = static_cast<int>(args.size());
   args.push_back(nullptr);

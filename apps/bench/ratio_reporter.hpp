@@ -34,8 +34,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
 };
 
 /// Runs every registered benchmark with the ratio reporter. Unless the
-/// command line says otherwise, repeats each benchmark 5 times and reports
-/// aggregates only.
+/// command line sets --benchmark_repetitions, repeats each benchmark 5 times
+/// in random interleaved order and reports aggregates only.
 int run_benchmarks(int argc, char** argv);
 
 /// Pins the calling thread to one CPU (modulo the CPUs present). Returns
