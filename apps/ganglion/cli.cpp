@@ -94,38 +94,46 @@ GraphSpec load_spec(const po::variables_map& v, const std::string& usage) {
   return spec;
 }
 
-int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
-  const std::string usage = "usage: ganglion check FILE [--set component.param=value]...";
-  auto options = graph_options("check options");
+/// Parses the options of a command that takes a graph FILE (check, graph)
+/// and loads and builds the graph; returns nullptr if --help was asked.
+struct LoadedGraph {
+  GraphSpec spec;
+  PluginRegistry registry;
+  std::unique_ptr<Graph> graph;
+};
+
+std::unique_ptr<LoadedGraph> load_graph_command(const std::vector<std::string>& args,
+                                                const std::string& command, std::ostream& out) {
+  const std::string usage = "usage: ganglion " + command + " FILE [--set component.param=value]...";
+  auto options = graph_options(command + " options");
   po::positional_options_description pos;
   pos.add("file", 1);
   const Parsed p = parse(args, options, pos, usage, out);
-  if (p.help) return kOk;
-  const GraphSpec spec = load_spec(p.vars, usage);
-  PluginRegistry registry;
-  const auto graph = build_graph(spec, registry);
+  if (p.help) return nullptr;
+  auto loaded = std::make_unique<LoadedGraph>();
+  loaded->spec = load_spec(p.vars, usage);
+  loaded->graph = build_graph(loaded->spec, loaded->registry);
+  return loaded;
+}
+
+int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
+  const auto g = load_graph_command(args, "check", out);
+  if (!g) return kOk;
+  const GraphSpec& spec = g->spec;
   out << spec.file.string() << ": ok: " << spec.components.size() << " components in "
       << spec.threads.size() << " threads, " << spec.connections.size() << " connections, "
-      << spec.composites.size() << " composites, " << registry.plugins().size() << " plugins\n";
-  for (const ScheduledGroup& g : graph->groups()) {
-    out << "  thread " << g.spec.name << " (" << g.spec.rate_hz << " Hz):";
-    for (const Component* c : g.order) out << " " << c->name();
+      << spec.composites.size() << " composites, " << g->registry.plugins().size() << " plugins\n";
+  for (const ScheduledGroup& group : g->graph->groups()) {
+    out << "  thread " << group.spec.name << " (" << group.spec.rate_hz << " Hz):";
+    for (const Component* c : group.order) out << " " << c->name();
     out << "\n";
   }
   return kOk;
 }
 
 int cmd_graph(const std::vector<std::string>& args, std::ostream& out) {
-  const std::string usage = "usage: ganglion graph FILE [--set component.param=value]...";
-  auto options = graph_options("graph options");
-  po::positional_options_description pos;
-  pos.add("file", 1);
-  const Parsed p = parse(args, options, pos, usage, out);
-  if (p.help) return kOk;
-  const GraphSpec spec = load_spec(p.vars, usage);
-  PluginRegistry registry;
-  build_graph(spec, registry);  // draw only graphs that check
-  print_dot(spec, out);
+  const auto g = load_graph_command(args, "graph", out);  // draw only graphs that check
+  if (g) print_dot(g->spec, out);
   return kOk;
 }
 

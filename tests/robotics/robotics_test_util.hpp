@@ -7,7 +7,9 @@
 #include <random>
 #include <string>
 
+#include "robotics/model/dh_loader.hpp"
 #include "robotics/model/model.hpp"
+#include "robotics/model/urdf_loader.hpp"
 #include "support/test_options.hpp"
 
 namespace ganglion::test {
@@ -15,6 +17,12 @@ namespace ganglion::test {
 /// Path of a file under configs/models/.
 inline std::string model_path(const std::string& relative) {
   return std::string(GANGLION_MODELS_DIR) + "/" + relative;
+}
+
+/// Loads a shipped model by its path under configs/models/ (.urdf or DH .yaml).
+inline Model load_model(const std::string& relative) {
+  const std::string path = model_path(relative);
+  return path.ends_with(".urdf") ? load_urdf_file(path) : load_dh_file(path);
 }
 
 /// A generator seeded from --seed and a per-test salt, so tests are independent.

@@ -10,17 +10,6 @@
 using namespace ganglion;
 using namespace ganglion::test;
 
-namespace {
-template <class C>
-C& add(Graph& g, const std::string& name, const std::string& group) {
-  auto c = std::make_unique<C>();
-  C& ref = *c;
-  g.add(name, "test." + name, std::move(c), group);
-  ref.configure(Params());
-  return ref;
-}
-}  // namespace
-
 TEST_CASE("groups released together run in declaration order; rates are honoured") {
   Graph g;
   g.add_group({.name = "planner", .rate_hz = 100});

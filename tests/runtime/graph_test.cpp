@@ -23,11 +23,7 @@ struct Fixture {
   }
   template <class C>
   C& add(const std::string& name, const std::string& group = "fast") {
-    auto c = std::make_unique<C>();
-    C& ref = *c;
-    g.add(name, std::string("test.") + name, std::move(c), group);
-    ref.configure(Params());
-    return ref;
+    return test::add<C>(g, name, group);
   }
 };
 

@@ -19,14 +19,6 @@ using namespace std::chrono_literals;
 
 namespace {
 
-template <class C>
-C& add(Graph& g, const std::string& name, const std::string& group) {
-  auto c = std::make_unique<C>();
-  C& ref = *c;
-  g.add(name, "test." + name, std::move(c), group);
-  ref.configure(Params());
-  return ref;
-}
 
 /// Sleeps `sleep` inside update() on every tick whose index % every == 0
 /// (a deliberate violation of the real-time rules, to cause overruns).

@@ -2,12 +2,24 @@
 // Small components for runtime tests: a counter source, a gain, a sink that
 // records what it saw, and a "plant" whose input has no feedthrough.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "runtime/component.hpp"
+#include "runtime/graph.hpp"
 
 namespace ganglion::test {
+
+/// Adds a configured component of class C to `group` as `name` (type "test.<name>").
+template <class C>
+C& add(Graph& g, const std::string& name, const std::string& group) {
+  auto c = std::make_unique<C>();
+  C& ref = *c;
+  g.add(name, "test." + name, std::move(c), group);
+  ref.configure(Params());
+  return ref;
+}
 
 /// Writes 1, 2, 3, ... (as double) on every tick.
 class Counter final : public Component {

@@ -17,15 +17,11 @@ using ganglion::test::model_path;
 
 namespace {
 
-ganglion::Model load(const std::string& file) {
-  const std::string path = model_path(file);
-  return path.ends_with(".urdf") ? ganglion::load_urdf_file(path) : ganglion::load_dh_file(path);
-}
 
 }  // namespace
 
 TEST_CASE("analytical Jacobians equal finite differences of RPY and ZYZ angles") {
-  const ganglion::Model m = load("panda/panda.urdf");
+  const ganglion::Model m = ganglion::test::load_model("panda/panda.urdf");
   ganglion::Data d(m), fd(m);
   const int flange = m.frame_id("flange");
   auto gen = ganglion::test::rng(90);

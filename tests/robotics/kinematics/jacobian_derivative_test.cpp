@@ -21,10 +21,6 @@ using ganglion::test::model_path;
 
 namespace {
 
-ganglion::Model load(const std::string& file) {
-  const std::string path = model_path(file);
-  return path.ends_with(".urdf") ? ganglion::load_urdf_file(path) : ganglion::load_dh_file(path);
-}
 
 }  // namespace
 
@@ -34,7 +30,7 @@ TEST_CASE("Jdot qdot equals d/dt J(q + t qdot) qdot by central differences; twis
                            "planar_hand/planar_hand.urdf", "mixed"}) {
     CAPTURE(file);
     const ganglion::Model m =
-        std::string(file) == "mixed" ? ganglion::test::mixed_test_model() : load(file);
+        std::string(file) == "mixed" ? ganglion::test::mixed_test_model() : ganglion::test::load_model(file);
     ganglion::Data d(m), fd(m);
     auto gen = ganglion::test::rng(++salt);
     for (int k = 0; k < 30; ++k) {
@@ -58,7 +54,7 @@ TEST_CASE("Panda Jdot qdot equals KDL's ChainJntToJacDotSolver") {
   const KDL::Chain chain = ganglion::test::kdl_panda_chain();
   KDL::ChainJntToJacDotSolver kdl_jdot(chain);
   kdl_jdot.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);
-  const ganglion::Model m = load("panda/panda_dh.yaml");
+  const ganglion::Model m = ganglion::test::load_model("panda/panda_dh.yaml");
   ganglion::Data d(m);
   const int flange = m.frame_id("flange");
   auto gen = ganglion::test::rng(80);
@@ -80,7 +76,7 @@ TEST_CASE("Panda Jdot qdot equals KDL's ChainJntToJacDotSolver") {
 
 TEST_CASE("Jdot qdot, analytical Jacobian and manipulability allocate nothing") {
   if (!ganglion::test::allocation_counting_available()) return;
-  const ganglion::Model m = load("panda/panda.urdf");
+  const ganglion::Model m = ganglion::test::load_model("panda/panda.urdf");
   ganglion::Data d(m);
   const ganglion::JointVector q = ganglion::JointVector::Constant(7, 0.4);
   const ganglion::JointVector qd = ganglion::JointVector::Constant(7, 0.5);

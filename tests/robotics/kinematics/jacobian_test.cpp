@@ -19,10 +19,6 @@ using ganglion::test::model_path;
 
 namespace {
 
-ganglion::Model load(const std::string& file) {
-  const std::string path = model_path(file);
-  return path.ends_with(".urdf") ? ganglion::load_urdf_file(path) : ganglion::load_dh_file(path);
-}
 
 // Jacobian of a point fixed to `frame` by central differences of FK:
 // linear rows d(p)/dq_i; angular rows the rotation vector of R(q + h e_i) R(q - h e_i)^T / 2h.
@@ -47,7 +43,7 @@ ganglion::Jacobian fd_jacobian(const ganglion::Model& m, const ganglion::JointVe
 TEST_CASE("Panda Jacobian equals KDL's to 1e-12") {
   const KDL::Chain chain = ganglion::test::kdl_panda_chain();
   KDL::ChainJntToJacSolver kdl_jac(chain);
-  const ganglion::Model m = load("panda/panda.urdf");
+  const ganglion::Model m = ganglion::test::load_model("panda/panda.urdf");
   ganglion::Data d(m);
   const int flange = m.frame_id("flange");
   auto gen = ganglion::test::rng(50);
@@ -67,7 +63,7 @@ TEST_CASE("Jacobians equal finite differences on every shipped model, world and 
                            "scara/scara.urdf", "planar_hand/planar_hand.urdf", "mixed"}) {
     CAPTURE(file);
     const ganglion::Model m =
-        std::string(file) == "mixed" ? ganglion::test::mixed_test_model() : load(file);
+        std::string(file) == "mixed" ? ganglion::test::mixed_test_model() : ganglion::test::load_model(file);
     ganglion::Data d(m);
     auto gen = ganglion::test::rng(++salt);
     for (int k = 0; k < 20; ++k) {
@@ -91,7 +87,7 @@ TEST_CASE("Jacobians equal finite differences on every shipped model, world and 
 }
 
 TEST_CASE("RRP Jacobian equals seed 004's closed form (sec. 1.4)") {
-  const ganglion::Model m = load("rrp/rrp_dh.yaml");
+  const ganglion::Model m = ganglion::test::load_model("rrp/rrp_dh.yaml");
   ganglion::Data d(m);
   const double a1 = 0.5, a2 = 0.4;
   auto gen = ganglion::test::rng(60);
@@ -116,7 +112,7 @@ TEST_CASE("RRP Jacobian equals seed 004's closed form (sec. 1.4)") {
 
 TEST_CASE("Jacobian allocates nothing") {
   if (!ganglion::test::allocation_counting_available()) return;
-  const ganglion::Model m = load("panda/panda.urdf");
+  const ganglion::Model m = ganglion::test::load_model("panda/panda.urdf");
   ganglion::Data d(m);
   const ganglion::JointVector q = ganglion::JointVector::Constant(7, -0.2);
   const int flange = m.frame_id("flange");

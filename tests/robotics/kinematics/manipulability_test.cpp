@@ -17,15 +17,11 @@ using ganglion::test::model_path;
 
 namespace {
 
-ganglion::Model load(const std::string& file) {
-  const std::string path = model_path(file);
-  return path.ends_with(".urdf") ? ganglion::load_urdf_file(path) : ganglion::load_dh_file(path);
-}
 
 }  // namespace
 
 TEST_CASE("manipulability: planar 2R a1 a2 |sin q2|; smallest singular value = SVD") {
-  const ganglion::Model m = load("planar_2r/planar_2r_dh.yaml");
+  const ganglion::Model m = ganglion::test::load_model("planar_2r/planar_2r_dh.yaml");
   ganglion::Data d(m);
   auto gen = ganglion::test::rng(100);
   for (int k = 0; k < 50; ++k) {
@@ -34,7 +30,7 @@ TEST_CASE("manipulability: planar 2R a1 a2 |sin q2|; smallest singular value = S
     CHECK(ganglion::manipulability(J, 2) ==
           doctest::Approx(0.5 * 0.4 * std::abs(std::sin(q[1]))).epsilon(1e-12));
   }
-  const ganglion::Model p = load("panda/panda.urdf");
+  const ganglion::Model p = ganglion::test::load_model("panda/panda.urdf");
   ganglion::Data dp(p);
   for (int k = 0; k < 50; ++k) {
     const ganglion::JointVector q = ganglion::test::random_q(p, gen);
