@@ -12,6 +12,7 @@
 #include <atomic>
 #include <boost/lockfree/spsc_queue.hpp>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -74,7 +75,10 @@ template <template <class> class Queue, class T>
 void spsc_throughput(benchmark::State& state) {
   ganglion::bench::pin_this_thread(0);
   for (auto _ : state) {
-    Queue<T> queue;
+    // On the heap, as the graph's channels are: a queue on this stack would
+    // share cache lines with the benchmark's own locals.
+    auto owned = std::make_unique<Queue<T>>();
+    Queue<T>& queue = *owned;
     std::atomic<bool> go{false};
     std::thread producer([&] {
       ganglion::bench::pin_this_thread(1);

@@ -16,13 +16,14 @@
 ///
 /// Indices
 /// - `tail_` (next slot to write) is written only by the producer; `head_`
-///   (next slot to read) only by the consumer. Both are 64-bit counters that
-///   never wrap in practice (2^64 items); the slot is counter & mask.
-/// - Each side keeps a private cached copy of the other side's index and
-///   re-reads the shared one only when the cache says full/empty, so in
-///   steady state each operation touches one shared cache line.
-/// - Producer-owned and consumer-owned fields live on separate cache lines;
-///   the drop counter has a line of its own.
+///   (next slot to read) only by the consumer. Both stay in [0, slots) with
+///   slots = capacity + 1: the spare slot tells full (tail + 1 == head) from
+///   empty (tail == head) without a shared counter.
+/// - Each side reads the other's index on every call. Per-side cached copies
+///   (as in some published rings) were measured slower on this project's
+///   2-core machines, 2-3x for 8-byte items: see the buffer benchmark.
+/// - The two indices, and the producer's statistics, live on separate cache
+///   lines; the read-only fields share one with nothing that is written.
 ///
 /// Memory ordering
 /// - Producer: write slot, then tail_.store(release): publishes the slot.
@@ -44,9 +45,7 @@ class SpscRing {
  public:
   /// A ring holding at most `capacity` items (>= 1). Allocates the slots.
   explicit SpscRing(std::size_t capacity)
-      : capacity_(capacity == 0 ? 1 : capacity),
-        mask_(round_up_pow2(capacity_) - 1),
-        slots_(std::make_unique<T[]>(mask_ + 1)) {}
+      : slots_(capacity == 0 ? 2 : capacity + 1), storage_(std::make_unique<T[]>(slots_)) {}
 
   SpscRing(const SpscRing&) = delete;
   SpscRing& operator=(const SpscRing&) = delete;
@@ -54,92 +53,80 @@ class SpscRing {
   /// Producer: appends a copy of `item`. Returns false, and counts a drop,
   /// when the ring already holds capacity() items.
   bool try_push(const T& item) noexcept {
-    const std::uint64_t tail = producer_.tail.load(std::memory_order_relaxed);  // own index
-    if (tail - producer_.head_cache == capacity_) {
-      producer_.head_cache = consumer_.head.load(std::memory_order_acquire);
-      if (tail - producer_.head_cache == capacity_) {
-        dropped_.count.store(dropped_.count.load(std::memory_order_relaxed) + 1,
-                             std::memory_order_relaxed);  // producer-owned counter
-        return false;
-      }
+    const std::size_t tail = producer_.tail.load(std::memory_order_relaxed);  // own index
+    const std::size_t next = advance(tail);
+    if (next == consumer_.head.load(std::memory_order_acquire)) {  // full
+      bump(stats_.dropped);
+      return false;
     }
-    slots_[tail & mask_] = item;
-    producer_.tail.store(tail + 1, std::memory_order_release);  // publish the slot
+    storage_[tail] = item;
+    producer_.tail.store(next, std::memory_order_release);  // publish the slot
+    bump(stats_.pushed);
     return true;
   }
 
   /// Consumer: moves the oldest item into `out`. Returns false when empty.
   bool try_pop(T& out) noexcept {
-    const std::uint64_t head = consumer_.head.load(std::memory_order_relaxed);  // own index
-    if (head == consumer_.tail_cache) {
-      consumer_.tail_cache = producer_.tail.load(std::memory_order_acquire);
-      if (head == consumer_.tail_cache) return false;
-    }
-    out = slots_[head & mask_];
-    consumer_.head.store(head + 1, std::memory_order_release);  // free the slot
+    const std::size_t head = consumer_.head.load(std::memory_order_relaxed);  // own index
+    if (head == producer_.tail.load(std::memory_order_acquire)) return false;  // empty
+    out = storage_[head];
+    consumer_.head.store(advance(head), std::memory_order_release);  // free the slot
     return true;
   }
 
   /// Consumer: the oldest item, or nullptr when empty. Valid until pop().
   const T* front() noexcept {
-    const std::uint64_t head = consumer_.head.load(std::memory_order_relaxed);  // own index
-    if (head == consumer_.tail_cache) {
-      consumer_.tail_cache = producer_.tail.load(std::memory_order_acquire);
-      if (head == consumer_.tail_cache) return nullptr;
-    }
-    return &slots_[head & mask_];
+    const std::size_t head = consumer_.head.load(std::memory_order_relaxed);
+    if (head == producer_.tail.load(std::memory_order_acquire)) return nullptr;
+    return &storage_[head];
   }
 
   /// Consumer: releases the item front() returned. Only after front() != nullptr.
   void pop() noexcept {
-    const std::uint64_t head = consumer_.head.load(std::memory_order_relaxed);
-    consumer_.head.store(head + 1, std::memory_order_release);  // free the slot
+    const std::size_t head = consumer_.head.load(std::memory_order_relaxed);
+    consumer_.head.store(advance(head), std::memory_order_release);  // free the slot
   }
 
   /// Maximum number of items held at once.
-  std::size_t capacity() const noexcept { return capacity_; }
+  std::size_t capacity() const noexcept { return slots_ - 1; }
 
   /// Items currently held; exact when called by either side with the other idle.
   std::size_t size_approx() const noexcept {
-    const std::uint64_t tail = producer_.tail.load(std::memory_order_acquire);
-    const std::uint64_t head = consumer_.head.load(std::memory_order_acquire);
-    return static_cast<std::size_t>(tail - head);
+    const std::size_t tail = producer_.tail.load(std::memory_order_acquire);
+    const std::size_t head = consumer_.head.load(std::memory_order_acquire);
+    return tail >= head ? tail - head : tail + slots_ - head;
   }
 
   /// Items refused because the ring was full, since construction.
-  std::uint64_t dropped() const noexcept { return dropped_.count.load(std::memory_order_relaxed); }
+  std::uint64_t dropped() const noexcept { return stats_.dropped.load(std::memory_order_relaxed); }
 
   /// Items accepted since construction.
-  std::uint64_t pushed() const noexcept { return producer_.tail.load(std::memory_order_relaxed); }
+  std::uint64_t pushed() const noexcept { return stats_.pushed.load(std::memory_order_relaxed); }
 
  private:
-  static std::size_t round_up_pow2(std::size_t n) {
-    std::size_t p = 1;
-    while (p < n) p <<= 1;
-    return p;
+  std::size_t advance(std::size_t i) const noexcept { return i + 1 == slots_ ? 0 : i + 1; }
+  static void bump(std::atomic<std::uint64_t>& c) noexcept {
+    c.store(c.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);  // producer only
   }
 
-  // Read-only after construction, shared by both sides.
-  alignas(kCacheLine) const std::uint64_t capacity_;
-  const std::uint64_t mask_;
-  const std::unique_ptr<T[]> slots_;
+  // Read-only after construction, shared by both sides, alone on its line.
+  alignas(kCacheLine) const std::size_t slots_;
+  const std::unique_ptr<T[]> storage_;
 
   struct alignas(kCacheLine) ProducerSide {
-    std::atomic<std::uint64_t> tail{0};  // written by producer only
-    std::uint64_t head_cache = 0;        // producer's copy of consumer.head
-  };
-  // On a line of its own: a producer retrying on a full ring bumps it on
-  // every attempt, and must not invalidate the line the consumer polls.
-  struct alignas(kCacheLine) DropCounter {
-    std::atomic<std::uint64_t> count{0};  // written by producer only
+    std::atomic<std::size_t> tail{0};  // written by producer only
   };
   struct alignas(kCacheLine) ConsumerSide {
-    std::atomic<std::uint64_t> head{0};  // written by consumer only
-    std::uint64_t tail_cache = 0;        // consumer's copy of producer.tail
+    std::atomic<std::size_t> head{0};  // written by consumer only
+  };
+  // Producer-owned counters, off the index lines the other side polls.
+  struct alignas(kCacheLine) Statistics {
+    std::atomic<std::uint64_t> pushed{0};
+    std::atomic<std::uint64_t> dropped{0};
   };
   ProducerSide producer_;
   ConsumerSide consumer_;
-  DropCounter dropped_;
+  Statistics stats_;
 };
 
 }  // namespace ganglion
