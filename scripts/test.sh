@@ -10,6 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 JOBS=${JOBS:-2}
+export CCACHE_BASEDIR=$root CCACHE_NOHASHDIR=true  # see scripts/build.sh
 step() { printf '\n== %s (%ds)\n' "$1" "$SECONDS"; }
 
 step "dependencies"
