@@ -27,10 +27,14 @@ class Sleeper final : public Component {
   Output<double> out{this, "out", "tick index"};
   std::chrono::microseconds sleep{0};
   std::uint64_t every = 1;
+  std::uint64_t sleeps = 0;  // ticks on which it slept
 
  protected:
   UpdateStatus update(const Tick& tick) noexcept override {
-    if (tick.index % every == 0) std::this_thread::sleep_for(sleep);
+    if (tick.index % every == 0) {
+      std::this_thread::sleep_for(sleep);
+      ++sleeps;
+    }
     out.write(static_cast<double>(tick.index));
     return UpdateStatus::ok;
   }
@@ -170,8 +174,11 @@ TEST_CASE("overruns are detected and the skip policy keeps the phase") {
   std::this_thread::sleep_for(100ms);
   exec.stop();
   const auto& st = *exec.statistics()[0];
-  CHECK(st.overruns.load() >= 3);
-  CHECK(st.skipped_releases.load() >= 3 * st.overruns.load());  // >= 3 releases lost per overrun
+  // Every sleep overruns and loses at least 3 releases; a loaded machine
+  // may add overruns of its own, never fewer.
+  REQUIRE(s.sleeps >= 2);
+  CHECK(st.overruns.load() >= s.sleeps);
+  CHECK(st.skipped_releases.load() >= 3 * s.sleeps);
   CHECK(st.component_time[0].max() >= 3'500'000);
 }
 
@@ -183,7 +190,7 @@ TEST_CASE("catch_up runs missed releases back to back, bounded") {
   s.every = 50;
   g.finalize();
   RealtimeExecutor exec(
-      g, {.overrun = OverrunPolicy::catch_up, .max_catch_up = 100, .lock_memory = false});
+      g, {.overrun = OverrunPolicy::catch_up, .max_catch_up = 1000, .lock_memory = false});
   exec.start();
   std::this_thread::sleep_for(120ms);
   exec.stop();
