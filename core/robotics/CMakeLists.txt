@@ -23,6 +23,7 @@ ganglion_strict_warnings(ganglion_robotics)
 add_subdirectory(math)
 add_subdirectory(model)
 add_subdirectory(kinematics)
+add_subdirectory(dynamics)
 add_subdirectory(trajectory)
 
 install(TARGETS ganglion_robotics EXPORT ganglionTargets

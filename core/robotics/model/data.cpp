@@ -17,9 +17,40 @@ Data::Data(const Model& model)
       J_analytic(Jacobian::Zero(6, model.nq())),
       twist(Eigen::Matrix<double, 6, 1>::Zero()),
       jdot_qdot(Eigen::Matrix<double, 6, 1>::Zero()),
+      joint_rotation(static_cast<std::size_t>(model.nq()), Eigen::Matrix3d::Identity()),
+      joint_translation(Eigen::Matrix3Xd::Zero(3, model.nq())),
+      body_spatial_inertia(static_cast<std::size_t>(model.nq()), SpatialMatrix::Zero()),
+      body_v(SpatialColumns::Zero(6, model.nq())),
+      body_a(SpatialColumns::Zero(6, model.nq())),
+      body_f(SpatialColumns::Zero(6, model.nq())),
+      composite_inertia(static_cast<std::size_t>(model.nq()), SpatialMatrix::Zero()),
+      aba_U(SpatialColumns::Zero(6, model.nq())),
+      aba_c(SpatialColumns::Zero(6, model.nq())),
+      aba_pA(SpatialColumns::Zero(6, model.nq())),
+      aba_D(JointVector::Zero(model.nq())),
+      aba_u(JointVector::Zero(model.nq())),
+      tau(JointVector::Zero(model.nq())),
+      qddot(JointVector::Zero(model.nq())),
+      M(JointMatrix::Zero(model.nq(), model.nq())),
+      M_inv(JointMatrix::Zero(model.nq(), model.nq())),
+      M_llt(model.nq()),
       ik_q(JointVector::Zero(model.nq())),
       ik_dq(JointVector::Zero(model.nq())),
       ik_best_q(JointVector::Zero(model.nq())) {
+  // Spatial inertia of each body about its own origin (Featherstone eq. 2.63):
+  //   I = [ Ic + m [c]x [c]x^T   m [c]x ]
+  //       [ m [c]x^T             m 1    ]
+  // with c the centre of mass and Ic the rotational inertia about it, body axes.
+  for (int i = 0; i < model.nq(); ++i) {
+    const Inertia& in = model.inertias[static_cast<std::size_t>(i)];
+    Eigen::Matrix3d cx;
+    cx << 0.0, -in.com.z(), in.com.y(), in.com.z(), 0.0, -in.com.x(), -in.com.y(), in.com.x(), 0.0;
+    SpatialMatrix& I = body_spatial_inertia[static_cast<std::size_t>(i)];
+    I.topLeftCorner<3, 3>() = in.inertia + in.mass * cx * cx.transpose();
+    I.topRightCorner<3, 3>() = in.mass * cx;
+    I.bottomLeftCorner<3, 3>() = in.mass * cx.transpose();
+    I.bottomRightCorner<3, 3>() = in.mass * Eigen::Matrix3d::Identity();
+  }
   // Frames fixed to the base never move: forward kinematics leaves them alone.
   for (int k = 0; k < model.nframes(); ++k) {
     const auto uk = static_cast<std::size_t>(k);

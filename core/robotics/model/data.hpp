@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -12,6 +13,14 @@
 #include "robotics/types/joint_vector.hpp"
 
 namespace ganglion {
+
+/// A spatial vector (6), Featherstone order (angular; linear): a twist
+/// (rad/s; m/s), an acceleration (rad/s^2; m/s^2) or a wrench (N*m; N).
+using Spatial = Eigen::Matrix<double, 6, 1>;
+/// Spatial vectors of every body, one per column (6 x nq).
+using SpatialColumns = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+/// A 6x6 spatial matrix: a spatial inertia (kg*m^2 | kg*m ; kg*m | kg) in (angular; linear) order.
+using SpatialMatrix = Eigen::Matrix<double, 6, 6>;
 
 /// A 6 x n Jacobian, rows (linear; angular), inline storage (n <= kMaxJoints).
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxJoints>;
@@ -42,6 +51,31 @@ struct Data {
   Eigen::Matrix<double, 6, 1> twist;  ///< frame_jdot_qdot: J qdot of the frame (6), m/s; rad/s
   Eigen::Matrix<double, 6, 1>
       jdot_qdot;  ///< frame_jdot_qdot: Jdot qdot of the frame (6), m/s^2; rad/s^2
+
+  // Dynamics (robotics/dynamics/). Spatial quantities are in body coordinates, (angular; linear).
+  std::vector<Eigen::Matrix3d>
+      joint_rotation;  ///< update_joint_transforms: rotation of body i in its parent (nq x 3x3)
+  Eigen::Matrix3Xd
+      joint_translation;  ///< update_joint_transforms: body i's origin in its parent (3 x nq), m
+  std::vector<SpatialMatrix>
+      body_spatial_inertia;  ///< constant: inertia of body i about its origin (nq x 6x6)
+  SpatialColumns body_v;     ///< rnea, aba, kinetic_energy: spatial velocity of body i (6 x nq)
+  SpatialColumns body_a;     ///< rnea, aba: spatial acceleration incl. -gravity (6 x nq)
+  SpatialColumns body_f;     ///< rnea: net joint wrench transmitted into body i (6 x nq)
+  std::vector<SpatialMatrix>
+      composite_inertia;  ///< crba: composite, aba: articulated inertia of subtree i (nq x 6x6)
+  SpatialColumns aba_U;   ///< aba: I^A_i S_i (6 x nq)
+  SpatialColumns aba_c;   ///< aba: velocity-product acceleration v_i x S_i qdot_i (6 x nq)
+  SpatialColumns aba_pA;  ///< aba: articulated bias force (6 x nq)
+  JointVector aba_D;      ///< aba: S_i^T I^A_i S_i + rotor term (nq), kg*m^2 or kg
+  JointVector aba_u;      ///< aba: tau_i - S_i^T p^A_i (nq), N*m or N
+
+  JointVector tau;  ///< rnea, gravity, nonlinear_effects, ...: joint efforts (nq), N*m or N
+  JointVector
+      qddot;      ///< aba, forward_dynamics_cholesky: joint accelerations (nq), rad/s^2 or m/s^2
+  JointMatrix M;  ///< crba: joint-space mass matrix, both triangles (nq x nq), kg*m^2 / kg*m / kg
+  JointMatrix M_inv;              ///< mass_matrix_inverse: M^-1 (nq x nq), 1/(kg*m^2) ...
+  Eigen::LLT<JointMatrix> M_llt;  ///< forward_dynamics_cholesky: Cholesky factor of M
 
   JointVector ik_q;       ///< solve_ik: the solution (nq), rad or m
   JointVector ik_dq;      ///< ik_step: the step taken (nq), rad or m

@@ -1,0 +1,8 @@
+# Rigid-body dynamics: RNEA, CRBA, energies, forward dynamics (ABA and Cholesky).
+target_sources(ganglion_robotics PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/joint_transforms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rnea.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/crba.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/energy.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/aba.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/forward_dynamics.cpp)

@@ -1,0 +1,13 @@
+# Orocos KDL is a test oracle only (third_party_notes/orocos_kdl.md); the library never links it.
+find_package(orocos_kdl REQUIRED)
+
+ganglion_add_test(NAME robotics_dynamics_test
+  SOURCES rnea_test.cpp crba_test.cpp aba_test.cpp
+  LIBS ganglion::robotics ${orocos_kdl_LIBRARIES}
+  LABELS robotics)
+target_include_directories(robotics_dynamics_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(robotics_dynamics_test PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR}/../kinematics)
+target_compile_definitions(robotics_dynamics_test PRIVATE
+  GANGLION_MODELS_DIR="${GANGLION_MODELS_DIR}")
+
