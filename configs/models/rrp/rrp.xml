@@ -1,0 +1,27 @@
+<!-- The RRP robot of seed 004 as MJCF, written for ganglion to match rrp.urdf exactly: the
+     fixed frame 0 (Tz(0.5) Rx(pi/2)) is folded into arm1's placement, quat w first. A dynamics
+     oracle for the tests: armature, damping and frictionloss are 0, gravity 9.81 m/s^2 along
+     -z, no geometry. Units: m, rad, kg, kg*m^2. -->
+<mujoco model="rrp">
+  <compiler angle="radian" balanceinertia="false"/>
+  <option gravity="0 0 -9.81" timestep="0.001"/>
+  <default>
+    <joint armature="0" damping="0" frictionloss="0" limited="true"/>
+  </default>
+  <worldbody>
+    <body name="arm1" pos="0 0 0.5" quat="0.70710678118654757 0.70710678118654746 0 0">
+      <joint name="joint1" type="hinge" axis="0 0 1" range="-3.141592653589793 3.141592653589793"/>
+      <inertial pos="0.25 0 0" mass="3.0" diaginertia="0.00375 0.064375 0.064375"/>
+      <body name="arm2" pos="0.5 0 0">
+        <joint name="joint2" type="hinge" axis="0 0 1" range="-2.6 2.6"/>
+        <inertial pos="0.2 0 0" mass="2.0"
+                  diaginertia="0.0016 0.027466666666666667 0.027466666666666667"/>
+        <body name="link3" pos="0.4 0 0.2">
+          <joint name="joint3" type="slide" axis="0 0 1" range="0 0.3"/>
+          <inertial pos="0 0 -0.2" mass="1.0"
+                    diaginertia="0.013466666666666667 0.013466666666666667 0.00026666666666666668"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
