@@ -37,3 +37,13 @@ target_compile_definitions(ganglion-bench-kinematics PRIVATE
 
 # The jerk-limited generator's calculation time on the issue's seeded distribution.
 ganglion_add_benchmark(NAME ganglion-bench-trajectory SOURCES trajectory_bench.cpp LIBS ganglion::robotics)
+
+# Dynamics: ganglion vs Orocos KDL on the same Panda (KDL a benchmark peer only).
+ganglion_add_benchmark(NAME ganglion-bench-dynamics
+  SOURCES dynamics_bench.cpp
+  LIBS ganglion::robotics ${orocos_kdl_LIBRARIES})
+target_include_directories(ganglion-bench-dynamics SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_include_directories(ganglion-bench-dynamics PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/robotics/kinematics ${PROJECT_SOURCE_DIR}/tests/robotics/dynamics)
+target_compile_definitions(ganglion-bench-dynamics PRIVATE
+  GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
