@@ -70,6 +70,11 @@ struct Data {
   JointVector aba_D;      ///< aba: S_i^T I^A_i S_i + rotor term (nq), kg*m^2 or kg
   JointVector aba_u;      ///< aba: tau_i - S_i^T p^A_i (nq), N*m or N
 
+  SpatialColumns world_S;     ///< coriolis_matrix: motion subspace of joint i, base axes (6 x nq)
+  SpatialColumns world_Sdot;  ///< coriolis_matrix: its rate v_i x S_i (6 x nq)
+  SpatialColumns world_v;     ///< coriolis_matrix: spatial velocity of body i, base axes (6 x nq)
+  JointMatrix C;              ///< coriolis_matrix: C(q, qdot) (nq x nq), N*m*s/rad or N*s/m
+
   JointVector tau;  ///< rnea, gravity, nonlinear_effects, ...: joint efforts (nq), N*m or N
   JointVector
       qddot;      ///< aba, forward_dynamics_cholesky: joint accelerations (nq), rad/s^2 or m/s^2
