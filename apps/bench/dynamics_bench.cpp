@@ -4,13 +4,18 @@
 // same 1024 seeded random states (q, qdot, qddot, tau), cycled in the same order.
 //   rnea: inverse dynamics; gravity: g(q); crba: the mass matrix;
 //   forward_dynamics: ABA vs KDL's ChainFdSolver_RNE (mass matrix + RNE + solve);
-//   forward_dynamics_cholesky: CRBA + RNEA + Cholesky vs the same KDL solver.
+//   forward_dynamics_cholesky: CRBA + RNEA + Cholesky vs the same KDL solver;
+//   operational_space: Lambda, eta, Jbar, P of the flange vs the same from KDL's solvers.
 // Run pinned to one CPU; the ratio reporter prints ganglion/KDL medians.
 #include <benchmark/benchmark.h>
 
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include <Eigen/Cholesky>
 
 #include <random>
 #include <vector>
@@ -21,6 +26,7 @@
 #include "robotics/dynamics/aba.hpp"
 #include "robotics/dynamics/crba.hpp"
 #include "robotics/dynamics/forward_dynamics.hpp"
+#include "robotics/dynamics/operational_space.hpp"
 #include "robotics/dynamics/rnea.hpp"
 #include "robotics/model/data.hpp"
 #include "robotics/model/urdf_loader.hpp"
@@ -169,6 +175,64 @@ void forward_dynamics_kdl(benchmark::State& state) {
   }
 }
 
+// Operational space of the flange (6-D): ganglion's operational_space (CRBA,
+// Cholesky, RNEA bias, Jacobian, Jdot qdot, Lambda with its eigenvalue floor,
+// eta, Jbar, P) against the same quantities assembled from KDL's solvers
+// (JntToMass, JntToCoriolis + JntToGravity, JntToJac, JntToJacDot) and Eigen
+// (LLT of M, LLT inverse of J M^-1 J^T).
+void operational_space_ganglion(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ganglion::Data d(f.model);
+  ganglion::OperationalSpace os;
+  const int flange = f.model.frame_id("flange");
+  std::size_t k = 0;
+  for (auto _ : state) {
+    ganglion::operational_space(f.model, d, f.q[k], f.qd[k], flange, ganglion::TaskSpace::kPose,
+                                os);
+    benchmark::DoNotOptimize(os.P.data());
+    k = (k + 1) % kStates;
+  }
+}
+
+void operational_space_kdl(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const KDL::Chain flange_chain = ganglion::test::kdl_panda_chain();
+  KDL::ChainDynParam dyn(f.chain, f.gravity);
+  KDL::ChainJntToJacSolver jac(flange_chain);
+  KDL::ChainJntToJacDotSolver jacdot(flange_chain);
+  jacdot.setRepresentation(KDL::ChainJntToJacDotSolver::HYBRID);
+  KDL::JntSpaceInertiaMatrix H(7);
+  KDL::JntArray cor(7), grav(7);
+  KDL::Jacobian J(7);
+  KDL::JntArrayVel qv(7);
+  KDL::Twist jdqd;
+  Eigen::Matrix<double, 7, 6> Y, Jbar;
+  Eigen::Matrix<double, 6, 6> Lambda;
+  Eigen::Matrix<double, 7, 7> P;
+  Eigen::Matrix<double, 6, 1> eta;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    dyn.JntToMass(f.kq[k], H);
+    dyn.JntToCoriolis(f.kq[k], f.kqd[k], cor);
+    dyn.JntToGravity(f.kq[k], grav);
+    jac.JntToJac(f.kq[k], J);
+    qv.q = f.kq[k];
+    qv.qdot = f.kqd[k];
+    jacdot.JntToJacDot(qv, jdqd);
+    const Eigen::LLT<Eigen::Matrix<double, 7, 7>> llt(H.data);
+    Y = llt.solve(J.data.transpose());
+    Lambda = (J.data * Y).llt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+    Eigen::Matrix<double, 6, 1> jd;
+    jd << jdqd.vel.x(), jdqd.vel.y(), jdqd.vel.z(), jdqd.rot.x(), jdqd.rot.y(), jdqd.rot.z();
+    eta = Lambda * (Y.transpose() * (cor.data + grav.data) - jd);
+    Jbar = Y * Lambda;
+    P = Eigen::Matrix<double, 7, 7>::Identity() - J.data.transpose() * Jbar.transpose();
+    benchmark::DoNotOptimize(P.data());
+    benchmark::DoNotOptimize(eta.data());
+    k = (k + 1) % kStates;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(rnea_ganglion)->Name("rnea:ganglion");
@@ -181,3 +245,5 @@ BENCHMARK(aba_ganglion)->Name("forward_dynamics:ganglion");
 BENCHMARK(forward_dynamics_kdl)->Name("forward_dynamics:kdl");
 BENCHMARK(cholesky_ganglion)->Name("forward_dynamics_cholesky:ganglion");
 BENCHMARK(forward_dynamics_kdl)->Name("forward_dynamics_cholesky:kdl");
+BENCHMARK(operational_space_ganglion)->Name("operational_space:ganglion");
+BENCHMARK(operational_space_kdl)->Name("operational_space:kdl");

@@ -4,24 +4,50 @@
 
 namespace ganglion {
 
+namespace {
+
+// [a]x, the cross-product matrix: [a]x b = a x b.
+Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d X;
+  X << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return X;
+}
+
+}  // namespace
+
 const JointMatrix& crba(const Model& model, Data& data, const JointVector& q) {
   const int n = model.nq();
   update_joint_transforms(model, data, q);
+  // Composite inertias in ten parameters, about body i's origin in its axes:
+  // mass m (kg), first moment h = m c (kg*m), rotational inertia Ibar about the
+  // origin (kg*m^2); the spatial inertia is [Ibar [h]x; [h]x^T m 1].
   for (int i = 0; i < n; ++i) {
-    data.composite_inertia[static_cast<std::size_t>(i)] =
-        data.body_spatial_inertia[static_cast<std::size_t>(i)];
+    const auto ui = static_cast<std::size_t>(i);
+    const Inertia& in = model.inertias[ui];
+    data.composite_mass[i] = in.mass;
+    data.composite_moment.col(i) = in.mass * in.com;
+    data.composite_rotational[ui] = data.body_spatial_inertia[ui].topLeftCorner<3, 3>();
   }
   data.M.setZero(n, n);
   for (int i = n - 1; i >= 0; --i) {
     const auto ui = static_cast<std::size_t>(i);
     const Joint& joint = model.joints[ui];
-    const SpatialMatrix& Ic = data.composite_inertia[ui];  // complete: children have index > i
-    // F = I^c_i S_i: a column pair of I^c_i combined along the axis.
-    Spatial F = joint.type == JointType::kRevolute ? (Ic.leftCols<3>() * joint.axis).eval()
-                                                   : (Ic.rightCols<3>() * joint.axis).eval();
-    data.M(i, i) = (joint.type == JointType::kRevolute ? joint.axis.dot(F.head<3>())
-                                                       : joint.axis.dot(F.tail<3>())) +
-                   rotor_inertia(joint);
+    // Complete here: children have index > i and were folded in already.
+    const double m = data.composite_mass[i];
+    const Eigen::Vector3d h = data.composite_moment.col(i);
+    const Eigen::Matrix3d& Ibar = data.composite_rotational[ui];
+    const Eigen::Vector3d& s = joint.axis;
+    // F = I^c_i S_i: revolute (Ibar s; s x h), prismatic (h x s; m s).
+    Spatial F;
+    if (joint.type == JointType::kRevolute) {
+      F.head<3>().noalias() = Ibar * s;
+      F.tail<3>() = s.cross(h);
+      data.M(i, i) = s.dot(F.head<3>()) + rotor_inertia(joint);
+    } else {
+      F.head<3>() = h.cross(s);
+      F.tail<3>() = m * s;
+      data.M(i, i) = m + rotor_inertia(joint);
+    }
     int j = i;
     while (model.joints[static_cast<std::size_t>(j)].parent >= 0) {
       const auto uj = static_cast<std::size_t>(j);
@@ -34,11 +60,20 @@ const JointMatrix& crba(const Model& model, Data& data, const JointVector& q) {
       data.M(j, i) = mij;
     }
     if (joint.parent >= 0) {
-      // I^c_p += X^T I^c_i X, X^T the child-to-parent force transform.
-      const SpatialMatrix Xt =
-          force_transform_to_parent(data.joint_rotation[ui], data.joint_translation.col(i));
-      data.composite_inertia[static_cast<std::size_t>(joint.parent)].noalias() +=
-          Xt * Ic * Xt.transpose();
+      // Fold subtree i into its parent (R, t: body i in the parent):
+      //   m_p += m,  h_p += R h + m t,
+      //   Ibar_p += R Ibar R^T - [t]x [R h]x - [R h]x [t]x - m [t]x [t]x.
+      const auto up = static_cast<std::size_t>(joint.parent);
+      const Eigen::Matrix3d& R = data.joint_rotation[ui];
+      const Eigen::Vector3d t = data.joint_translation.col(i);
+      const Eigen::Vector3d Rh = R * h;
+      const Eigen::Matrix3d tx = skew(t);
+      const Eigen::Matrix3d Rhx = skew(Rh);
+      Eigen::Matrix3d& Ip = data.composite_rotational[up];
+      Ip.noalias() += R * Ibar * R.transpose();
+      Ip.noalias() -= tx * Rhx + Rhx * tx + m * tx * tx;
+      data.composite_moment.col(joint.parent) += Rh + m * t;
+      data.composite_mass[joint.parent] += m;
     }
   }
   return data.M;

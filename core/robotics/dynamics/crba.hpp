@@ -8,6 +8,9 @@
 ///   I^c_i = I_i + sum_{children j} X_j^T I^c_j X_j
 ///   F = I^c_i S_i,  M_ii = S_i^T F + k_r^2 I_m,
 ///   then up the ancestors j of i: F = X^T F,  M_ij = M_ji = S_j^T F.
+/// The composite inertias are kept as ten parameters (mass, first moment,
+/// rotational inertia about the body origin) and moved to the parent with 3x3
+/// products, cheaper than the 6x6 X^T I X.
 /// M is symmetric positive definite; 1/2 qdot^T M qdot is the kinetic energy
 /// (energy.hpp) plus the rotors'. Rows and columns of unrelated branches are 0.
 ///

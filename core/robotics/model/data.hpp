@@ -58,12 +58,17 @@ struct Data {
   Eigen::Matrix3Xd
       joint_translation;  ///< update_joint_transforms: body i's origin in its parent (3 x nq), m
   std::vector<SpatialMatrix>
-      body_spatial_inertia;  ///< constant: inertia of body i about its origin (nq x 6x6)
-  SpatialColumns body_v;     ///< rnea, aba, kinetic_energy: spatial velocity of body i (6 x nq)
-  SpatialColumns body_a;     ///< rnea, aba: spatial acceleration incl. -gravity (6 x nq)
-  SpatialColumns body_f;     ///< rnea: net joint wrench transmitted into body i (6 x nq)
+      body_spatial_inertia;    ///< constant: inertia of body i about its origin (nq x 6x6)
+  SpatialColumns body_v;       ///< rnea, aba, kinetic_energy: spatial velocity of body i (6 x nq)
+  SpatialColumns body_a;       ///< rnea, aba: spatial acceleration incl. -gravity (6 x nq)
+  SpatialColumns body_f;       ///< rnea: net joint wrench transmitted into body i (6 x nq)
+  JointVector composite_mass;  ///< crba: mass of subtree i (nq), kg
+  Eigen::Matrix3Xd
+      composite_moment;  ///< crba: its first moment m c about body i's origin (3 x nq), kg*m
+  std::vector<Eigen::Matrix3d> composite_rotational;  ///< crba: its rotational inertia about body
+                                                      ///< i's origin (nq x 3x3), kg*m^2
   std::vector<SpatialMatrix>
-      composite_inertia;  ///< crba: composite, aba: articulated inertia of subtree i (nq x 6x6)
+      composite_inertia;  ///< aba: articulated inertia of subtree i (nq x 6x6)
   SpatialColumns aba_U;   ///< aba: I^A_i S_i (6 x nq)
   SpatialColumns aba_c;   ///< aba: velocity-product acceleration v_i x S_i qdot_i (6 x nq)
   SpatialColumns aba_pA;  ///< aba: articulated bias force (6 x nq)

@@ -1,4 +1,5 @@
-// RNEA against the seed 002 closed form of the planar 2R arm, the Euler-Lagrange
+// RNEA against the seed 002 closed form of the planar 2R arm and seed 004's
+// RRP model (with CRBA's B), the Euler-Lagrange
 // equations by finite differences of an energy computed from kinematic
 // Jacobians (every shipped model and a mixed tree), KDL's ChainIdSolver_RNE on
 // the Panda (1e-9), the seed's Newton-Euler identities, and zero allocation.
@@ -11,6 +12,7 @@
 #include "dynamics_test_util.hpp"
 #include "kdl_panda.hpp"
 #include "kdl_panda_dynamics.hpp"
+#include "robotics/dynamics/crba.hpp"
 #include "robotics/dynamics/rnea.hpp"
 #include "support/alloc_counter.hpp"
 
@@ -50,6 +52,47 @@ TEST_CASE("RNEA equals the closed-form dynamics of the planar 2R arm (seed 002)"
     CHECK(max_abs_diff(ganglion::rnea(m, d, q, qd, qdd), expected) < 1e-12);
     CHECK(max_abs_diff(ganglion::gravity(m, d, q), g) < 1e-12);
     CHECK(max_abs_diff(ganglion::coriolis_times_qdot(m, d, q, qd), Cqd) < 1e-12);
+  }
+}
+
+TEST_CASE("RNEA and CRBA equal the RRP robot's closed-form B(q), C(q, qdot), g(q) (seed 004)") {
+  // Derived for configs/models/rrp (README there): joints 1 and 2 rotate about
+  // parallel horizontal axes (base -y), so the arm moves in the vertical x-z
+  // plane with theta measured up from base x; the prismatic joint 3 slides
+  // along those axes, so link 3 acts in the plane as a point mass m3 at the
+  // end of link 2 plus its inertia Izz3 about the axis, and d3 decouples:
+  //   B11 = I1 + m1 lc1^2 + I2 + m2 (a1^2 + lc2^2 + 2 a1 lc2 c2) + I3 + m3 (a1^2 + a2^2 + 2 a1 a2
+  //   c2) B12 = I2 + m2 (lc2^2 + a1 lc2 c2) + I3 + m3 (a2^2 + a1 a2 c2) B22 = I2 + m2 lc2^2 + I3 +
+  //   m3 a2^2,   B33 = m3,   B13 = B23 = 0 h = (m2 lc2 + m3 a2) a1 s2:  C qdot = (-h (2 qd1 qd2 +
+  //   qd2^2), h qd1^2, 0) g = g0 ((m1 lc1 + (m2 + m3) a1) c1 + (m2 lc2 + m3 a2) c12,  (m2 lc2 + m3
+  //   a2) c12,  0)
+  const double m1 = 3.0, lc1 = 0.25, I1 = 0.064375, a1 = 0.5;
+  const double m2 = 2.0, lc2 = 0.2, I2 = 0.027466666666666667, a2 = 0.4;
+  const double m3 = 1.0, I3 = 0.00026666666666666668, g0 = 9.81;
+  const ganglion::Model m = ganglion::test::load_dynamics_model("rrp/rrp.urdf");
+  ganglion::Data d(m);
+  auto gen = ganglion::test::rng(605);
+  const auto n = ganglion::test::count_or(200);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const JointVector q = ganglion::test::random_q(m, gen);
+    const JointVector qd = ganglion::test::random_vector(3, gen, 2.0);
+    const JointVector qdd = ganglion::test::random_vector(3, gen, 5.0);
+    const double c1 = std::cos(q[0]), c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    const double c12 = std::cos(q[0] + q[1]);
+    Eigen::Matrix3d B = Eigen::Matrix3d::Zero();
+    B(0, 0) = I1 + m1 * lc1 * lc1 + I2 + m2 * (a1 * a1 + lc2 * lc2 + 2 * a1 * lc2 * c2) + I3 +
+              m3 * (a1 * a1 + a2 * a2 + 2 * a1 * a2 * c2);
+    B(0, 1) = B(1, 0) = I2 + m2 * (lc2 * lc2 + a1 * lc2 * c2) + I3 + m3 * (a2 * a2 + a1 * a2 * c2);
+    B(1, 1) = I2 + m2 * lc2 * lc2 + I3 + m3 * a2 * a2;
+    B(2, 2) = m3;
+    const double h = (m2 * lc2 + m3 * a2) * a1 * s2;
+    const Eigen::Vector3d Cqd(-h * (2 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0], 0.0);
+    const double w2 = m2 * lc2 + m3 * a2;
+    const Eigen::Vector3d g(g0 * ((m1 * lc1 + (m2 + m3) * a1) * c1 + w2 * c12), g0 * w2 * c12, 0.0);
+    CHECK(max_abs_diff(ganglion::crba(m, d, q), B) < 1e-12);
+    CHECK(max_abs_diff(ganglion::gravity(m, d, q), g) < 1e-12);
+    CHECK(max_abs_diff(ganglion::coriolis_times_qdot(m, d, q, qd), Cqd) < 1e-12);
+    CHECK(max_abs_diff(ganglion::rnea(m, d, q, qd, qdd), B * qdd.head<3>() + Cqd + g) < 1e-11);
   }
 }
 
