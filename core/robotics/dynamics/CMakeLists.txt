@@ -9,4 +9,5 @@ target_sources(ganglion_robotics PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/forward_dynamics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/coriolis_matrix.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operational_space.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/constrained_dynamics.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/constrained_dynamics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/joint_friction.cpp)

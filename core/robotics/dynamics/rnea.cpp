@@ -15,15 +15,17 @@ namespace {
 // acceleration a_0 = (0; -g), so every body feels it without a separate term:
 //   v_i = X_i v_p + S_i qdot_i
 //   a_i = X_i a_p + S_i qddot_i + v_i x S_i qdot_i
-//   f_i = I_i a_i + v_i x* I_i v_i
+//   f_i = I_i a_i + v_i x* I_i v_i - f_ext_i
 // with I_i v = (Ic w + c x h; h), h = m (v + w x c) the body's momentum.
 // Backward sweep, children first:
 //   tau_i = S_i^T f_i,   f_p += X_i^T f_i.
 void rnea_pass(const Model& model, Data& data, const JointVector& q, const JointVector* qdot,
-               const JointVector* qddot, const Eigen::Vector3d& g) {
+               const JointVector* qddot, const Eigen::Vector3d& g,
+               const SpatialColumns* f_ext = nullptr) {
   assert(q.size() == model.nq() && "rnea: q has the wrong size");
   assert((qdot == nullptr || qdot->size() == model.nq()) && "rnea: qdot has the wrong size");
   assert((qddot == nullptr || qddot->size() == model.nq()) && "rnea: qddot has the wrong size");
+  assert((f_ext == nullptr || f_ext->cols() == model.nq()) && "rnea: f_ext has the wrong size");
   const int n = model.nq();
   update_joint_transforms(model, data, q);
   data.tau.resize(n);
@@ -68,6 +70,7 @@ void rnea_pass(const Model& model, Data& data, const JointVector& q, const Joint
     const Eigen::Vector3d na = in.inertia * dw + in.com.cross(fa);  // I a, angular part, N*m
     data.body_f.col(i).head<3>() = na + w.cross(k) + v.cross(h);
     data.body_f.col(i).tail<3>() = fa + w.cross(h);
+    if (f_ext != nullptr) data.body_f.col(i) -= f_ext->col(i);  // the joint carries the rest
   }
   for (int i = n - 1; i >= 0; --i) {
     const auto ui = static_cast<std::size_t>(i);
@@ -91,6 +94,13 @@ void rnea_pass(const Model& model, Data& data, const JointVector& q, const Joint
 const JointVector& rnea(const Model& model, Data& data, const JointVector& q,
                         const JointVector& qdot, const JointVector& qddot) {
   rnea_pass(model, data, q, &qdot, &qddot, model.gravity);
+  return data.tau;
+}
+
+const JointVector& rnea(const Model& model, Data& data, const JointVector& q,
+                        const JointVector& qdot, const JointVector& qddot,
+                        const SpatialColumns& f_ext) {
+  rnea_pass(model, data, q, &qdot, &qddot, model.gravity, &f_ext);
   return data.tau;
 }
 

@@ -6,7 +6,8 @@
 ///
 /// (seed 002 "Newton-Euler", seed 004 sec. 2; Featherstone, "Rigid Body
 /// Dynamics Algorithms", Table 5.1). Rigid bodies plus the reflected rotor
-/// inertia k_r^2 I_m qddot of each JointDrive; friction is not included.
+/// inertia k_r^2 I_m qddot of each JointDrive; friction is separate
+/// (joint_friction.hpp: add its efforts to these).
 /// The seed's identities hold by construction and are tested:
 ///   g(q) = NE(q, 0, 0),  C qdot = NE(q, qdot, 0) - g,  M e_i = NE(q, 0, e_i) - g.
 ///
@@ -23,6 +24,13 @@ namespace ganglion {
 /// q (nq), rad or m, and qdot (nq), rad/s or m/s, under model.gravity.
 const JointVector& rnea(const Model& model, Data& data, const JointVector& q,
                         const JointVector& qdot, const JointVector& qddot);
+
+/// The same with external wrenches: f_ext.col(i) (6) is the wrench the
+/// environment exerts on body i, in body i's coordinates about its origin,
+/// (torque; force), N*m; N. tau then balances them too (tau = ... - J^T f_ext).
+const JointVector& rnea(const Model& model, Data& data, const JointVector& q,
+                        const JointVector& qdot, const JointVector& qddot,
+                        const SpatialColumns& f_ext);
 
 /// Gravity efforts g(q) (nq), N*m or N: rnea(q, 0, 0).
 const JointVector& gravity(const Model& model, Data& data, const JointVector& q);

@@ -36,6 +36,7 @@ Data::Data(const Model& model)
       world_Sdot(SpatialColumns::Zero(6, model.nq())),
       world_v(SpatialColumns::Zero(6, model.nq())),
       C(JointMatrix::Zero(model.nq(), model.nq())),
+      tau_friction(JointVector::Zero(model.nq())),
       tau(JointVector::Zero(model.nq())),
       qddot(JointVector::Zero(model.nq())),
       M(JointMatrix::Zero(model.nq(), model.nq())),

@@ -80,6 +80,7 @@ struct Data {
   SpatialColumns world_v;     ///< coriolis_matrix: spatial velocity of body i, base axes (6 x nq)
   JointMatrix C;              ///< coriolis_matrix: C(q, qdot) (nq x nq), N*m*s/rad or N*s/m
 
+  JointVector tau_friction;  ///< joint_friction: friction efforts (nq), N*m or N
   JointVector tau;  ///< rnea, gravity, nonlinear_effects, ...: joint efforts (nq), N*m or N
   JointVector
       qddot;      ///< aba, forward_dynamics_cholesky: joint accelerations (nq), rad/s^2 or m/s^2

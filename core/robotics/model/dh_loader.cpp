@@ -148,11 +148,17 @@ class Loader {
   JointDrive drive(const YAML::Node& map) const {
     JointDrive d;
     if (!map) return d;
-    check_keys(map, {"rotor_inertia", "gear_ratio", "viscous", "coulomb"}, "drive");
+    check_keys(map,
+               {"rotor_inertia", "gear_ratio", "viscous", "coulomb", "sigmoid_amplitude",
+                "sigmoid_offset", "sigmoid_steepness"},
+               "drive");
     d.rotor_inertia = number_or(map, "rotor_inertia", d.rotor_inertia);
     d.gear_ratio = number_or(map, "gear_ratio", d.gear_ratio);
     d.viscous_friction = number_or(map, "viscous", d.viscous_friction);
     d.coulomb_friction = number_or(map, "coulomb", d.coulomb_friction);
+    d.sigmoid_amplitude = number_or(map, "sigmoid_amplitude", d.sigmoid_amplitude);
+    d.sigmoid_offset = number_or(map, "sigmoid_offset", d.sigmoid_offset);
+    d.sigmoid_steepness = number_or(map, "sigmoid_steepness", d.sigmoid_steepness);
     return d;
   }
 

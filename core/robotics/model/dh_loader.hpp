@@ -21,7 +21,8 @@
 ///   - {name: joint1, link: link1, type: revolute, a: 0.5, alpha: 0, d: 0, theta: 0,
 ///      limits: {lower: -3, upper: 3, velocity: 2, acceleration: 10, jerk: 1000, effort: 50},
 ///      inertial: {mass: 2, com: [x, y, z], inertia: [ixx, iyy, izz, ixy, ixz, iyz]},
-///      drive: {rotor_inertia: 1e-4, gear_ratio: 100, viscous: 0.1, coulomb: 0.2}}
+///      drive: {rotor_inertia: 1e-4, gear_ratio: 100, viscous: 0.1, coulomb: 0.2,
+///              sigmoid_amplitude: 0.5, sigmoid_offset: 0.04, sigmoid_steepness: 5.1}}
 /// frames:                         # optional extra frames, fixed to a named frame
 ///   - {name: flange, parent: link7, dh: {a: 0, alpha: 0, d: 0.107, theta: 0}}  # or xyz/rpy
 /// ```

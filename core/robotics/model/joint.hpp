@@ -36,6 +36,11 @@ struct JointDrive {
   double gear_ratio = 1.0;        ///< k_r = motor speed / joint speed, dimensionless
   double viscous_friction = 0.0;  ///< F_v, N*m*s/rad or N*s/m (joint side)
   double coulomb_friction = 0.0;  ///< F_s, N*m or N (joint side)
+  /// Sigmoid friction of Gaz et al. 2019 (the Panda's identified model, joint side):
+  /// A / (1 + exp(-alpha (qdot + s))) - A / (1 + exp(-alpha s)); A = 0 disables it.
+  double sigmoid_amplitude = 0.0;  ///< A, N*m or N
+  double sigmoid_offset = 0.0;     ///< s, rad/s or m/s
+  double sigmoid_steepness = 0.0;  ///< alpha, s/rad or s/m
 };
 
 /// One joint of the tree. It moves body `index` (same index as the joint)

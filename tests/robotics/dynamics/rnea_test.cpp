@@ -2,7 +2,8 @@
 // RRP model (with CRBA's B), the Euler-Lagrange
 // equations by finite differences of an energy computed from kinematic
 // Jacobians (every shipped model and a mixed tree), KDL's ChainIdSolver_RNE on
-// the Panda (1e-9), the seed's Newton-Euler identities, and zero allocation.
+// the Panda (1e-9), the seed's Newton-Euler identities,
+// external wrenches against KDL, and zero allocation.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -137,6 +138,33 @@ TEST_CASE("Panda RNEA equals KDL's ChainIdSolver_RNE to 1e-9") {
   }
 }
 
+TEST_CASE("Panda RNEA with external wrenches on every link equals KDL's to 1e-9") {
+  // KDL takes f_ext per segment in the segment's tip frame about its origin:
+  // segment 2i+1 of kdl_panda_dynamics_chain ends at DH frame i+1 = body i.
+  const KDL::Chain chain = ganglion::test::kdl_panda_dynamics_chain();
+  const ganglion::Model m = ganglion::test::load_dynamics_model("panda/panda.urdf");
+  KDL::ChainIdSolver_RNE kdl_rne(chain, KDL::Vector(m.gravity.x(), m.gravity.y(), m.gravity.z()));
+  ganglion::Data d(m);
+  auto gen = ganglion::test::rng(625);
+  KDL::JntArray tau_kdl(7);
+  ganglion::SpatialColumns f_ext(6, 7);
+  for (int k = 0; k < 200; ++k) {
+    const JointVector q = ganglion::test::random_q(m, gen);
+    const JointVector qd = ganglion::test::random_vector(7, gen, 2.0);
+    const JointVector qdd = ganglion::test::random_vector(7, gen, 10.0);
+    KDL::Wrenches kf(chain.getNrOfSegments(), KDL::Wrench::Zero());
+    for (int i = 0; i < 7; ++i) {
+      const JointVector w = ganglion::test::random_vector(6, gen, 5.0);
+      f_ext.col(i) = w.head<6>();
+      kf[static_cast<std::size_t>(2 * i + 1)] =
+          KDL::Wrench(KDL::Vector(w[3], w[4], w[5]), KDL::Vector(w[0], w[1], w[2]));
+    }
+    REQUIRE(kdl_rne.CartToJnt(ganglion::test::to_kdl(q), ganglion::test::to_kdl(qd),
+                              ganglion::test::to_kdl(qdd), kf, tau_kdl) >= 0);
+    CHECK(max_abs_diff(ganglion::rnea(m, d, q, qd, qdd, f_ext), tau_kdl.data) < 1e-9);
+  }
+}
+
 TEST_CASE(
     "Newton-Euler identities: g = NE(q,0,0), C qdot = NE(q,qdot,0) - g, tau affine in qddot") {
   std::uint64_t salt = 630;
@@ -180,10 +208,12 @@ TEST_CASE("RNEA, gravity, nonlinear effects and Coriolis do not allocate") {
   const JointVector q = ganglion::test::random_q(m, gen);
   const JointVector qd = ganglion::test::random_vector(7, gen);
   const JointVector qdd = ganglion::test::random_vector(7, gen);
+  const ganglion::SpatialColumns f_ext = ganglion::SpatialColumns::Ones(6, 7);
   ganglion::test::AllocationGuard guard;
   ganglion::rnea(m, d, q, qd, qdd);
   ganglion::gravity(m, d, q);
   ganglion::nonlinear_effects(m, d, q, qd);
   ganglion::coriolis_times_qdot(m, d, q, qd);
+  ganglion::rnea(m, d, q, qd, qdd, f_ext);
   CHECK(guard.count() == 0);
 }
