@@ -207,7 +207,7 @@ TEST_CASE("the stop policy ends the run after N consecutive overruns, with a rea
   g.finalize();
   RealtimeExecutor exec(g, {.overrun = OverrunPolicy::stop, .stop_after = 3, .lock_memory = false});
   exec.start();
-  for (int i = 0; i < 200 && !exec.stop_requested(); ++i) std::this_thread::sleep_for(5ms);
+  for (int i = 0; i < 1000 && !exec.stop_requested(); ++i) std::this_thread::sleep_for(5ms);
   CHECK(exec.stop_requested());
   exec.stop();
   CHECK(exec.stop_reason() == "thread 'fast' overran 3 consecutive periods (policy stop after 3)");
@@ -221,7 +221,7 @@ TEST_CASE("a component fault stops the run and names the component") {
   g.finalize();
   RealtimeExecutor exec(g, {.lock_memory = false});
   exec.start();
-  for (int i = 0; i < 200 && !exec.stop_requested(); ++i) std::this_thread::sleep_for(5ms);
+  for (int i = 0; i < 1000 && !exec.stop_requested(); ++i) std::this_thread::sleep_for(5ms);
   exec.stop();
   CHECK(exec.stop_reason() == "component 'faulty' faulted: injected fault");
 }

@@ -88,7 +88,7 @@ class Integrator final : public Component {
   void advance(const Tick& tick) noexcept override { x += tick.period() * in.value(); }
 };
 
-/// Faults on the tick with index `fail_at`.
+/// Faults on the first tick with index >= `fail_at`.
 class Faulty final : public Component {
  public:
   Output<double> out{this, "out", "value"};
@@ -96,7 +96,7 @@ class Faulty final : public Component {
 
  protected:
   UpdateStatus update(const Tick& tick) noexcept override {
-    if (tick.index == fail_at) {
+    if (tick.index >= fail_at) {  // >=: the real-time executor may skip releases
       fault("injected fault");
       return UpdateStatus::fault;
     }
