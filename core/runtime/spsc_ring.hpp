@@ -22,8 +22,10 @@
 /// - Each side reads the other's index on every call. Per-side cached copies
 ///   (as in some published rings) were measured slower on this project's
 ///   2-core machines, 2-3x for 8-byte items: see the buffer benchmark.
-/// - The two indices, and the producer's statistics, live on separate cache
-///   lines; the read-only fields share one with nothing that is written.
+/// - The two indices, and the producer's drop counter, live on separate
+///   cache lines; the read-only fields share one with nothing that is
+///   written. Nothing else is touched per item (a per-push counter alone
+///   cost a third of the throughput).
 ///
 /// Memory ordering
 /// - Producer: write slot, then tail_.store(release): publishes the slot.
@@ -35,17 +37,36 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
+#include <vector>
 
 #include "runtime/cache_line.hpp"
 
 namespace ganglion {
+
+/// std::allocator with cache-line alignment (configuration-time allocation).
+template <class T>
+struct CacheAlignedAllocator {
+  using value_type = T;
+  CacheAlignedAllocator() = default;
+  template <class U>
+  CacheAlignedAllocator(const CacheAlignedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kCacheLine)));
+  }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(kCacheLine)); }
+  template <class U>
+  bool operator==(const CacheAlignedAllocator<U>&) const noexcept {
+    return true;
+  }
+};
 
 template <class T>
 class SpscRing {
  public:
   /// A ring holding at most `capacity` items (>= 1). Allocates the slots.
   explicit SpscRing(std::size_t capacity)
-      : slots_(capacity == 0 ? 2 : capacity + 1), storage_(std::make_unique<T[]>(slots_)) {}
+      : slots_(capacity == 0 ? 2 : capacity + 1), storage_(slots_) {}
 
   SpscRing(const SpscRing&) = delete;
   SpscRing& operator=(const SpscRing&) = delete;
@@ -61,7 +82,6 @@ class SpscRing {
     }
     storage_[tail] = item;
     producer_.tail.store(next, std::memory_order_release);  // publish the slot
-    bump(stats_.pushed);
     return true;
   }
 
@@ -100,9 +120,6 @@ class SpscRing {
   /// Items refused because the ring was full, since construction.
   std::uint64_t dropped() const noexcept { return stats_.dropped.load(std::memory_order_relaxed); }
 
-  /// Items accepted since construction.
-  std::uint64_t pushed() const noexcept { return stats_.pushed.load(std::memory_order_relaxed); }
-
  private:
   std::size_t advance(std::size_t i) const noexcept { return i + 1 == slots_ ? 0 : i + 1; }
   static void bump(std::atomic<std::uint64_t>& c) noexcept {
@@ -111,7 +128,9 @@ class SpscRing {
 
   // Read-only after construction, shared by both sides, alone on its line.
   alignas(kCacheLine) const std::size_t slots_;
-  const std::unique_ptr<T[]> storage_;
+  // Cache-line aligned, so that items never straddle a line the other side
+  // is using more than they must.
+  std::vector<T, CacheAlignedAllocator<T>> storage_;
 
   struct alignas(kCacheLine) ProducerSide {
     std::atomic<std::size_t> tail{0};  // written by producer only
@@ -119,9 +138,8 @@ class SpscRing {
   struct alignas(kCacheLine) ConsumerSide {
     std::atomic<std::size_t> head{0};  // written by consumer only
   };
-  // Producer-owned counters, off the index lines the other side polls.
+  // Producer-owned counter, off the index lines the other side polls.
   struct alignas(kCacheLine) Statistics {
-    std::atomic<std::uint64_t> pushed{0};
     std::atomic<std::uint64_t> dropped{0};
   };
   ProducerSide producer_;

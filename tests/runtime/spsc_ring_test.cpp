@@ -28,7 +28,6 @@ TEST_CASE("fill, overflow count, drain in order") {
     CHECK(out == expected);
   }
   CHECK_FALSE(ring.try_pop(out));
-  CHECK(ring.pushed() == 3);
 }
 
 TEST_CASE("wrap-around keeps order over many laps (non-power-of-two capacity)") {
@@ -108,7 +107,6 @@ TEST_CASE("two-thread stress: nothing lost, duplicated, reordered or torn") {
   CHECK(out_of_order == 0);
   CHECK(expected == n + 1);
   CHECK_FALSE(ring.try_pop(p));
-  CHECK(ring.pushed() == n);
   MESSAGE("transferred " << n << " items through a ring of " << capacity << "; drops while "
                          << "retrying: " << ring.dropped());
 }
