@@ -17,21 +17,12 @@
 #include <cmath>
 #include <string>
 
+#include "kdl_panda.hpp"  // the DH table and dh_pre()
+
 namespace ganglion::test {
 
 inline KDL::Chain kdl_panda_dynamics_chain() {
-  struct Row {
-    double a, alpha, d;
-  };
-  const double h = M_PI / 2;
-  const std::array<Row, 8> rows{{{0, 0, 0.333},
-                                 {0, -h, 0},
-                                 {0, h, 0.316},
-                                 {0.0825, h, 0},
-                                 {-0.0825, -h, 0.384},
-                                 {0, h, 0},
-                                 {0.088, h, 0},
-                                 {0, 0, 0.107}}};
+  const auto rows = panda_dh_rows();
   // m, com (x, y, z), Ixx, Iyy, Izz, Ixy, Ixz, Iyz: kg, m, kg*m^2 in DH frame i, about the com.
   const std::array<std::array<double, 10>, 7> links{{
       {4.970684, 0.003875, 0.002081, -0.04762, 0.70337, 0.70661, 0.0091170, -0.00013900, 0.0067720,
@@ -49,9 +40,7 @@ inline KDL::Chain kdl_panda_dynamics_chain() {
       {0.735522, 0.010517, -0.004252, 0.061597, 0.012516, 0.010027, 0.0048150, -0.00042800,
        -0.0011960, -0.00074100},
   }};
-  auto pre = [](const Row& r) {  // Rx(alpha) Tx(a)
-    return KDL::Frame(KDL::Rotation::RotX(r.alpha)) * KDL::Frame(KDL::Vector(r.a, 0, 0));
-  };
+  const auto pre = dh_pre;
   KDL::Chain chain;
   chain.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::None), pre(rows[0])));
   for (std::size_t i = 0; i < 7; ++i) {

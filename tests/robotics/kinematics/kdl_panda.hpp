@@ -19,22 +19,32 @@
 
 namespace ganglion::test {
 
-inline KDL::Chain kdl_panda_chain() {
-  struct Row {
-    double a, alpha, d;
-  };
+/// One row of the Panda's modified-DH table: (a_{i-1}, alpha_{i-1}, d_i), m and rad.
+struct PandaDhRow {
+  double a, alpha, d;
+};
+
+/// The published table, joints 1..7 then the flange (shared/data/panda_parameters.md).
+inline std::array<PandaDhRow, 8> panda_dh_rows() {
   const double h = M_PI / 2;
-  const std::array<Row, 8> rows{{{0, 0, 0.333},
-                                 {0, -h, 0},
-                                 {0, h, 0.316},
-                                 {0.0825, h, 0},
-                                 {-0.0825, -h, 0.384},
-                                 {0, h, 0},
-                                 {0.088, h, 0},
-                                 {0, 0, 0.107}}};
-  auto pre = [](const Row& r) {  // Rx(alpha) Tx(a)
-    return KDL::Frame(KDL::Rotation::RotX(r.alpha)) * KDL::Frame(KDL::Vector(r.a, 0, 0));
-  };
+  return {{{0, 0, 0.333},
+           {0, -h, 0},
+           {0, h, 0.316},
+           {0.0825, h, 0},
+           {-0.0825, -h, 0.384},
+           {0, h, 0},
+           {0.088, h, 0},
+           {0, 0, 0.107}}};
+}
+
+/// The fixed part of a modified-DH step: Rx(alpha) Tx(a).
+inline KDL::Frame dh_pre(const PandaDhRow& r) {
+  return KDL::Frame(KDL::Rotation::RotX(r.alpha)) * KDL::Frame(KDL::Vector(r.a, 0, 0));
+}
+
+inline KDL::Chain kdl_panda_chain() {
+  const auto rows = panda_dh_rows();
+  const auto pre = dh_pre;
   KDL::Chain chain;
   chain.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::None), pre(rows[0])));
   for (std::size_t i = 0; i < 7; ++i) {
