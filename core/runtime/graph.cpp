@@ -209,6 +209,24 @@ OutputBase& Graph::output_port(const std::string& output, const char* type_name)
   return static_cast<OutputBase&>(*e.port);
 }
 
+InputBase& Graph::feed_port(const std::string& input, const char* type_name) {
+  const std::string what = "feed '" + input + "'";
+  if (finalized_) throw GraphError(what + ": graph already finalized");
+  const Endpoint e = resolve(input, PortDirection::input, what);
+  if (std::string_view(e.port->type_name()) != type_name) {
+    throw GraphError(what + ": input expects " + std::string(e.port->type_name()) +
+                     ", the feed carries " + type_name);
+  }
+  for (const auto& c : connections_) {
+    if (c.to == input) {
+      throw GraphError(what + ": input '" + input + "' is already fed by '" + c.from +
+                       "'; an input takes one connection");
+    }
+  }
+  connections_.push_back(ConnectionInfo{"<feed>", input, {}, ChannelKind::latest, nullptr});
+  return static_cast<InputBase&>(*e.port);
+}
+
 std::unique_ptr<RecordingTap> Graph::record(const std::string& output, std::size_t capacity) {
   const Endpoint e = resolve(output, PortDirection::output, "record " + output);
   auto tap = static_cast<OutputBase&>(*e.port).make_recording_tap(capacity);

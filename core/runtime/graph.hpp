@@ -101,6 +101,14 @@ class Graph {
   template <class T>
   std::shared_ptr<QueueChannel<T>> tap(const std::string& output, std::size_t capacity);
 
+  /// An outside source for an input: a latest-value channel written by one
+  /// non-real-time thread (a service: the DDS bridge) with push(), read by
+  /// the input's component like any connection. The input counts as fed:
+  /// connecting it as well is an error. Listed in connections() with the
+  /// source "<feed>".
+  template <class T>
+  std::shared_ptr<LatestChannel<T>> feed(const std::string& input);
+
   /// A recording tap on an output (CSV through RecordingTap::drain), owned
   /// by the caller, who must keep the graph alive while using it. Throws if
   /// the output's type cannot be recorded.
@@ -139,6 +147,7 @@ class Graph {
   std::size_t node_index(const Component& c) const;
   void schedule_group(std::size_t group);
   OutputBase& output_port(const std::string& output, const char* type_name) const;
+  InputBase& feed_port(const std::string& input, const char* type_name);
 
   std::vector<Node> nodes_;
   std::vector<ScheduledGroup> groups_;
@@ -155,6 +164,15 @@ std::shared_ptr<QueueChannel<T>> Graph::tap(const std::string& output, std::size
   port.attach(queue.get());
   taps_.push_back(queue);
   return queue;
+}
+
+template <class T>
+std::shared_ptr<LatestChannel<T>> Graph::feed(const std::string& input) {
+  auto& port = static_cast<Input<T>&>(feed_port(input, port_type_name<T>()));
+  auto channel = std::make_shared<LatestChannel<T>>();
+  port.attach(channel.get());
+  taps_.push_back(channel);
+  return channel;
 }
 
 }  // namespace ganglion

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 
 #include "runtime/component_type.hpp"
 #include "runtime/errors.hpp"
@@ -47,6 +48,9 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
       v.push_back(x);
     }
     value = std::move(v);
+  } else if (spec.type == ParamType::string_vector) {
+    if (!raw.is_list) fail_at(raw.where, head + "a list of strings" + found);
+    value = raw.list;
   } else {
     if (raw.is_list) fail_at(raw.where, head + "a single " + to_string(spec.type) + found);
     switch (spec.type) {
@@ -71,7 +75,17 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
       case ParamType::string:
         value = raw.scalar;
         break;
+      case ParamType::path: {
+        // Relative to the config file that wrote it; --set values to the working directory.
+        std::filesystem::path p(raw.scalar);
+        if (p.is_relative() && raw.where.line > 0) {
+          p = std::filesystem::path(raw.where.file).parent_path() / p;
+        }
+        value = p.lexically_normal().string();
+        break;
+      }
       case ParamType::real_vector:
+      case ParamType::string_vector:
         break;  // handled above
     }
   }

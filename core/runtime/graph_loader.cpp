@@ -103,7 +103,7 @@ RawParam raw_param(const YAML::Node& node, const SourceLocation& where, const st
     p.scalar = node.Scalar();
   } else if (node.IsSequence()) {
     p.is_list = true;
-    for (const auto& item : node) p.list.push_back(yaml::scalar(item, file, "numbers in " + what));
+    for (const auto& item : node) p.list.push_back(yaml::scalar(item, file, "values in " + what));
   } else {
     fail(location(file, node), what + " must be a value or a list of values");
   }

@@ -20,6 +20,10 @@ const char* to_string(ParamType type) {
       return "string";
     case ParamType::real_vector:
       return "real[]";
+    case ParamType::string_vector:
+      return "string[]";
+    case ParamType::path:
+      return "path";
   }
   return "?";
 }
@@ -41,6 +45,10 @@ std::string to_string(const ParamValue& value) {
         } else if constexpr (std::is_same_v<V, std::vector<double>>) {
           s << "[";
           for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
+          s << "]";
+        } else if constexpr (std::is_same_v<V, std::vector<std::string>>) {
+          s << "[";
+          for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", '" : "'") << v[i] << "'";
           s << "]";
         } else {
           s << v;
@@ -110,6 +118,18 @@ std::vector<double> Params::reals(const std::string& name,
   return *r;
 }
 
+std::vector<std::string> Params::strings(const std::string& name,
+                                        std::optional<std::size_t> expected_size) const {
+  const ParamValue& v = get(name);
+  const auto* r = std::get_if<std::vector<std::string>>(&v);
+  if (r == nullptr) wrong_type(name, ParamType::string_vector);
+  if (expected_size && r->size() != *expected_size) {
+    throw ConfigError(owner_ + ": parameter '" + name + "' has " + std::to_string(r->size()) +
+                      " entries, expected " + std::to_string(*expected_size));
+  }
+  return *r;
+}
+
 namespace {
 
 // Coerces `value` to the spec's type where that loses nothing (int -> real,
@@ -117,6 +137,7 @@ namespace {
 bool coerce(const ParamSpec& spec, ParamValue& value) {
   const ParamType found = type_of(value);
   if (found == spec.type) return true;
+  if (spec.type == ParamType::path && found == ParamType::string) return true;
   if (spec.type == ParamType::real && found == ParamType::integer) {
     value = static_cast<double>(std::get<std::int64_t>(value));
     return true;

@@ -14,16 +14,20 @@
 
 namespace ganglion {
 
-/// The types a parameter can have.
-enum class ParamType { boolean, integer, real, string, real_vector };
+/// The types a parameter can have. A `path` is a string naming a file; the
+/// graph builder resolves a relative path against the directory of the
+/// config file that wrote it (or the working directory for --set).
+enum class ParamType { boolean, integer, real, string, real_vector, string_vector, path };
 
-/// "bool", "int", "real", "string", "real[]".
+/// "bool", "int", "real", "string", "real[]", "string[]", "path".
 const char* to_string(ParamType type);
 
 /// One parameter value.
-using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>>;
+/// (A path is held as a std::string.)
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<double>,
+                                std::vector<std::string>>;
 
-/// The ParamType of a value.
+/// The ParamType of a value (never `path`: a path value is a string).
 ParamType type_of(const ParamValue& value);
 
 /// Human-readable rendering of a value ("3.5", "[1, 2]", "'text'").
@@ -59,6 +63,11 @@ class Params {
   std::int64_t integer(const std::string& name) const;
   double real(const std::string& name) const;
   const std::string& string(const std::string& name) const;
+  /// A path parameter (already resolved by the graph builder).
+  const std::string& path(const std::string& name) const { return string(name); }
+  /// A list of strings; if `expected_size` is given, its size must match.
+  std::vector<std::string> strings(const std::string& name,
+                                   std::optional<std::size_t> expected_size = std::nullopt) const;
   /// A real vector; if `expected_size` is given, its size must match.
   std::vector<double> reals(const std::string& name,
                             std::optional<std::size_t> expected_size = std::nullopt) const;

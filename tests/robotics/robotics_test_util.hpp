@@ -9,6 +9,7 @@
 
 #include "robotics/model/dh_loader.hpp"
 #include "robotics/model/model.hpp"
+#include "robotics/model/model_file.hpp"
 #include "robotics/model/urdf_loader.hpp"
 #include "support/test_options.hpp"
 
@@ -21,8 +22,7 @@ inline std::string model_path(const std::string& relative) {
 
 /// Loads a shipped model by its path under configs/models/ (.urdf or DH .yaml).
 inline Model load_model(const std::string& relative) {
-  const std::string path = model_path(relative);
-  return path.ends_with(".urdf") ? load_urdf_file(path) : load_dh_file(path);
+  return load_model_file(model_path(relative));
 }
 
 /// A generator seeded from --seed and a per-test salt, so tests are independent.

@@ -56,4 +56,28 @@ struct Wrench {
   }
 };
 
+/// A task-space reference for one frame, from a Cartesian planner to an
+/// operational-space controller: desired pose, velocity and acceleration,
+/// all in the base frame (angular parts as angular velocity / acceleration
+/// vectors, not quaternion rates).
+struct CartesianCommand {
+  static constexpr const char* kTypeName = "CartesianCommand";
+
+  Pose pose;                                                 ///< desired pose
+  Twist twist;                                               ///< desired velocity, m/s and rad/s
+  Eigen::Vector3d linear_accel = Eigen::Vector3d::Zero();    ///< desired acceleration (3), m/s^2
+  Eigen::Vector3d angular_accel = Eigen::Vector3d::Zero();   ///< desired acceleration (3), rad/s^2
+
+  /// Fields in a fixed order, for recorders and bridges.
+  template <class F>
+  void visit_fields(F&& f) const {
+    f("position", pose.position);
+    f("orientation", pose.orientation.coeffs());
+    f("linear", twist.linear);
+    f("angular", twist.angular);
+    f("linear_accel", linear_accel);
+    f("angular_accel", angular_accel);
+  }
+};
+
 }  // namespace ganglion
