@@ -21,6 +21,7 @@
 #include "runtime/graph_builder.hpp"
 #include "runtime/graph_loader.hpp"
 #include "runtime/realtime_executor.hpp"
+#include "runtime/run_view.hpp"
 
 namespace ganglion::cli {
 
@@ -173,6 +174,10 @@ int cmd_list(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   out << "\n";
   print_types(registry, out);
+  out << "\nservices (top-level config sections):\n";
+  for (const std::string& s : registry.service_names()) {
+    out << "  " << s << ": — " << registry.service(s).doc << "\n";
+  }
   return failures == 0 ? kOk : kUserError;
 }
 
@@ -228,8 +233,42 @@ std::vector<Recording> open_recordings(Graph& graph, const GraphSpec& spec,
 
 void drain(Graph& graph, std::vector<Recording>& recordings, std::ostream& err) {
   for (auto& rec : recordings) rec.tap->drain(rec.file.get());
+  for (const auto& s : graph.services()) s->poll();
   drain_logs(graph, err);
 }
+
+void start_services(Graph& graph, const RunView& view) {
+  for (const auto& s : graph.services()) s->start(view);
+}
+
+void stop_services(Graph& graph, std::ostream& out) {
+  for (const auto& s : graph.services()) s->stop();
+  for (const auto& s : graph.services()) {
+    for (const std::string& line : s->report()) out << "  " << line << "\n";
+  }
+}
+
+/// The progress line of a long deterministic run, on a terminal only.
+class Progress {
+ public:
+  Progress(bool enabled, std::int64_t total_ns) : enabled_(enabled), total_ns_(total_ns) {}
+  void show(std::int64_t now_ns, double wall_s) {
+    if (!enabled_) return;
+    std::fprintf(stderr, "\r  %.2f / %.2f s simulated, %.1fx real time   ", now_ns * 1e-9,
+                 total_ns_ * 1e-9, wall_s > 0 ? now_ns * 1e-9 / wall_s : 0.0);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void clear() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  std::int64_t total_ns_;
+  bool shown_ = false;
+};
 
 OverrunPolicy parse_overrun(const std::string& s) {
   if (s == "skip") return OverrunPolicy::skip;
@@ -293,6 +332,10 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (deterministic) {
     DeterministicExecutor exec(*graph);
     exec.start();
+    const DeterministicRunView view(exec, *graph);
+    start_services(*graph, view);
+    // A progress line on a terminal, for runs long enough to need one.
+    Progress progress(&err == &std::cerr && isatty(STDERR_FILENO) != 0, total);
     // Slices of at most 0.25 s of simulated time, draining taps and logs between them.
     RunStatus status;
     while (exec.now_ns() < total && !status.faulted) {
@@ -301,7 +344,9 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       status.faulted = s.faulted;
       status.fault = s.fault;
       drain(*graph, recordings, err);
+      if (wall() > 1.0) progress.show(exec.now_ns(), wall());
     }
+    progress.clear();
     exec.stop();
     drain(*graph, recordings, err);
     const double w = wall();
@@ -312,6 +357,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       out << "  thread " << graph->groups()[i].spec.name << ": " << exec.tick_counts()[i]
           << " ticks\n";
     }
+    stop_services(*graph, out);
     if (status.faulted) {
       err << "ganglion: run stopped: " << status.fault
           << " (all components deactivated: the safe state)\n";
@@ -329,6 +375,14 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
     exec.start();
+    const RealtimeRunView view(exec, *graph);
+    try {
+      start_services(*graph, view);
+    } catch (...) {
+      exec.stop();
+      g_running.store(nullptr);
+      throw;
+    }
     for (const auto& w : exec.warnings()) err << "ganglion: warning: " << w << "\n";
     while (!exec.stop_requested() && (total == 0 || exec.elapsed_ns() < total)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(
@@ -344,6 +398,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     out << spec.file.string() << ": ran in real time for " << wall() << " s (overrun policy "
         << to_string(rt.overrun) << ")\n"
         << format_statistics(exec);
+    stop_services(*graph, out);
     const std::string reason = exec.stop_reason();
     if (!reason.empty()) {
       err << "ganglion: run stopped: " << reason

@@ -10,6 +10,7 @@ add_library(ganglion_runtime SHARED
   params.cpp
   plugin_registry.cpp
   realtime_executor.cpp
+  recording_service.cpp
   rate_group.cpp
   text.cpp
   version.cpp

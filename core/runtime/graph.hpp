@@ -28,6 +28,7 @@
 #include "runtime/channel.hpp"
 #include "runtime/component.hpp"
 #include "runtime/errors.hpp"
+#include "runtime/service.hpp"
 #include "runtime/telemetry.hpp"
 
 namespace ganglion {
@@ -114,6 +115,12 @@ class Graph {
   /// the output's type cannot be recorded.
   std::unique_ptr<RecordingTap> record(const std::string& output, std::size_t capacity);
 
+  /// Keeps a service attached to this graph (its taps and feeds live as long
+  /// as the graph). Whoever runs the graph starts, polls and stops them.
+  void add_service(std::shared_ptr<Service> service) { services_.push_back(std::move(service)); }
+  /// Attached services, in config order.
+  const std::vector<std::shared_ptr<Service>>& services() const { return services_; }
+
   /// Checks required inputs and computes the per-group order (detecting
   /// zero-delay cycles). Call once, before running.
   void finalize();
@@ -154,6 +161,7 @@ class Graph {
   std::vector<ConnectionInfo> connections_;
   std::vector<std::unique_ptr<ChannelBase>> channels_;
   std::vector<std::shared_ptr<ChannelBase>> taps_;
+  std::vector<std::shared_ptr<Service>> services_;  // after the nodes: destroyed first
   bool finalized_ = false;
 };
 

@@ -6,6 +6,7 @@
 
 #include "runtime/component_type.hpp"
 #include "runtime/errors.hpp"
+#include "runtime/graph_loader.hpp"
 #include "runtime/text.hpp"
 
 namespace ganglion {
@@ -149,6 +150,12 @@ std::unique_ptr<Graph> build_unfinalized_graph(const GraphSpec& spec, PluginRegi
       fail_at(c.where, e.what());
     }
   }
+
+  // Services last: their taps and feeds name the ports made above.
+  for (std::shared_ptr<Service>& service : make_services(spec, registry)) {
+    service->attach(*graph);  // errors carry the section's file:line:column
+    graph->add_service(std::move(service));
+  }
   return graph;
 }
 
@@ -180,6 +187,36 @@ std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& regist
     fail_at(locate(spec, e), e.what());
   }
   return graph;
+}
+
+std::vector<std::shared_ptr<Service>> make_services(const GraphSpec& spec,
+                                                    const PluginRegistry& registry) {
+  std::vector<std::shared_ptr<Service>> services;
+  for (const SectionSpec& section : spec.sections) {
+    if (!registry.has_service(section.name)) {
+      std::vector<std::string> known = graph_top_level_keys();
+      const std::vector<std::string> sections = registry.service_names();
+      known.insert(known.end(), sections.begin(), sections.end());
+      std::string graph_keys, section_keys;
+      for (const auto& k : graph_top_level_keys()) graph_keys += (graph_keys.empty() ? "" : ", ") + k;
+      for (const auto& k : sections) section_keys += (section_keys.empty() ? "" : ", ") + k;
+      fail_at(section.where, "unknown key '" + section.name + "' in the top level" +
+                                 did_you_mean(section.name, known) + "; expected one of: " +
+                                 graph_keys + ", or a section of a loaded plugin's service (" +
+                                 (section_keys.empty() ? "none" : section_keys) + ")");
+    }
+    ServiceSection s{section.name, section.where.file, section.node.get(),
+                     std::filesystem::path(section.where.file).parent_path().string()};
+    try {
+      services.push_back(registry.make_service(s));
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      // Errors that already carry a location keep it; others get the section's.
+      if (what.rfind(section.where.file + ":", 0) == 0) throw;
+      fail_at(section.where, "section '" + section.name + "': " + what);
+    }
+  }
+  return services;
 }
 
 }  // namespace ganglion

@@ -6,11 +6,13 @@
 /// Errors point at the config line that caused them.
 
 #include <memory>
+#include <vector>
 
 #include "runtime/errors.hpp"
 #include "runtime/graph.hpp"
 #include "runtime/graph_spec.hpp"
 #include "runtime/plugin_registry.hpp"
+#include "runtime/service.hpp"
 
 namespace ganglion {
 
@@ -19,7 +21,9 @@ namespace ganglion {
 ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::string& owner);
 
 /// Loads the spec's plugins into `registry` (searching the spec's
-/// plugin_path first), then builds and finalizes the graph.
+/// plugin_path first), then builds the graph, attaches the services of the
+/// spec's sections (Graph::services(); whoever runs the graph drives them)
+/// and finalizes it.
 std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry);
 
 /// Where in the config the components a GraphError names were declared
@@ -29,5 +33,12 @@ SourceLocation locate(const GraphSpec& spec, const GraphError& error);
 /// As build_graph, but leaves finalize() to the caller, who may add taps
 /// first. Finalize errors then carry no file name.
 std::unique_ptr<Graph> build_unfinalized_graph(const GraphSpec& spec, PluginRegistry& registry);
+
+/// Makes the service of every section of the spec (the plugins must be
+/// loaded). A section no loaded service handles is an error at its key,
+/// listing the graph's own keys and the known sections. The builders call
+/// it, attach each service and hand it to the graph (Graph::services()).
+std::vector<std::shared_ptr<Service>> make_services(const GraphSpec& spec,
+                                                    const PluginRegistry& registry);
 
 }  // namespace ganglion

@@ -128,7 +128,20 @@ class Loader {
     const std::string f = file.string();
     const YAML::Node root = yaml::load_file(f);
     if (!root || root.IsNull()) fail(SourceLocation{f, 1, 1}, "the config is empty");
-    const StrictMap top(root, f, "the top level", kTopKeys);
+    // Keys other than the graph's own are service sections, checked
+    // against the services of the loaded plugins by the builder.
+    std::vector<std::string> top_keys = kTopKeys;
+    if (root.IsMap()) {
+      for (auto it = root.begin(); it != root.end(); ++it) {
+        if (!it->first.IsScalar()) continue;
+        const std::string key = it->first.Scalar();
+        if (std::find(top_keys.begin(), top_keys.end(), key) != top_keys.end()) continue;
+        top_keys.push_back(key);
+        spec_.sections.push_back(SectionSpec{key, std::make_shared<const YAML::Node>(it->second),
+                                             location(f, it->first)});
+      }
+    }
+    const StrictMap top(root, f, "the top level", top_keys);
     read_version(top, f);
     include_stack_.push_back(fs::weakly_canonical(file));
     read_plugins(top, file);
@@ -501,6 +514,10 @@ GraphSpec load_graph_spec(const fs::path& file, const std::vector<std::string>& 
   Loader(spec).load_top(file);
   for (const auto& o : overrides) apply_override(spec, o);
   return spec;
+}
+
+const std::vector<std::string>& graph_top_level_keys() {
+  return kTopKeys;
 }
 
 }  // namespace ganglion

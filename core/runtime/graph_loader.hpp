@@ -33,6 +33,10 @@ namespace ganglion {
 /// Reads, checks and flattens the graph config `file`, then applies
 /// `overrides` ("hand.index.pd.kp=40", the value in YAML syntax). Every
 /// error is a ConfigError starting with file:line:column.
+/// The top-level keys of the graph itself (every other top-level key is a
+/// service section).
+const std::vector<std::string>& graph_top_level_keys();
+
 GraphSpec load_graph_spec(const std::filesystem::path& file,
                           const std::vector<std::string>& overrides = {});
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,22 @@ struct CompositeSpec {
   SourceLocation where;
 };
 
+}  // namespace ganglion
+
+namespace YAML {
+class Node;
+}
+
+namespace ganglion {
+
+/// A top-level section of the config that is not part of the graph itself
+/// (`record:`, `dds:`): handed to the service of that name (service.hpp).
+struct SectionSpec {
+  std::string name;                        ///< the key
+  std::shared_ptr<const YAML::Node> node;  ///< its value
+  SourceLocation where;                    ///< of the key
+};
+
 /// A flattened graph description.
 struct GraphSpec {
   std::filesystem::path file;  ///< the top-level config
@@ -70,6 +87,7 @@ struct GraphSpec {
   std::vector<ComponentSpec> components;           ///< in declaration order (depth first)
   std::vector<ConnectionSpec> connections;
   std::vector<CompositeSpec> composites;
+  std::vector<SectionSpec> sections;  ///< in file order
 };
 
 /// Parses a connection policy: "latest", "queue(N)" or "delay(1)".

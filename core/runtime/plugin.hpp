@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "runtime/component_type.hpp"
+#include "runtime/service.hpp"
 #include "runtime/version.hpp"
 
 namespace ganglion {
@@ -29,6 +30,17 @@ struct PluginDescriptor {
   std::string version;               ///< the plugin's own version
   std::uint32_t abi_version = 0;     ///< kRuntimeAbiVersion the plugin was built against
   std::vector<ComponentType> types;  ///< component types, role-prefixed names
+  std::vector<ServiceType> services;  ///< services, by the config section each handles
+
+  PluginDescriptor() = default;
+  /// `return {"name", "1.0.0", kRuntimeAbiVersion, {types...}};` (services optional).
+  PluginDescriptor(std::string name_, std::string version_, std::uint32_t abi_version_,
+                   std::vector<ComponentType> types_, std::vector<ServiceType> services_ = {})
+      : name(std::move(name_)),
+        version(std::move(version_)),
+        abi_version(abi_version_),
+        types(std::move(types_)),
+        services(std::move(services_)) {}
 };
 
 /// Signature of the entry point.

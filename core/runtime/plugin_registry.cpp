@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "runtime/errors.hpp"
+#include "runtime/recording_service.hpp"
 #include "runtime/text.hpp"
 
 namespace ganglion {
@@ -19,7 +20,9 @@ struct PluginRegistry::Library {
   boost::dll::shared_library library;
 };
 
-PluginRegistry::PluginRegistry() = default;
+PluginRegistry::PluginRegistry() {
+  add_service(recording_service_type(), "the runtime");
+}
 PluginRegistry::~PluginRegistry() = default;
 
 std::vector<fs::path> PluginRegistry::default_search_path() const {
@@ -108,13 +111,26 @@ const LoadedPlugin& PluginRegistry::load(const fs::path& path) {
                         it->second.provider + " and " + provider);
     }
   }
-  LoadedPlugin record{descriptor.name, descriptor.version, canonical, {}};
+  for (const ServiceType& s : descriptor.services) {
+    const auto it = services_.find(s.section);
+    if (it != services_.end()) {
+      throw ConfigError("service '" + s.section + "' is provided by both " + it->second.provider +
+                        " and " + provider);
+    }
+  }
+  LoadedPlugin record{descriptor.name, descriptor.version, canonical, {}, {}};
   std::shared_ptr<const void> keep(lib, &lib->library);
   for (ComponentType& t : descriptor.types) {
     record.types.push_back(t.name);
     t.library = keep;
     const std::string type_name = t.name;
     types_.emplace(type_name, Entry{std::move(t), provider});
+  }
+  for (ServiceType& s : descriptor.services) {
+    record.services.push_back(s.section);
+    s.library = keep;
+    const std::string section = s.section;
+    services_.emplace(section, ServiceEntry{std::move(s), provider});
   }
   libraries_.push_back(std::move(lib));
   plugins_.push_back(std::move(record));
@@ -147,6 +163,42 @@ const ComponentType& PluginRegistry::type(const std::string& name) const {
   throw ConfigError("unknown component type '" + name + "'" + did_you_mean(name, type_names()) +
                     "; " + std::to_string(types_.size()) +
                     " types are registered (see 'ganglion list')");
+}
+
+void PluginRegistry::add_service(ServiceType type, const std::string& provider) {
+  const auto it = services_.find(type.section);
+  if (it != services_.end()) {
+    throw ConfigError("service '" + type.section + "' is provided by both " +
+                      it->second.provider + " and " + provider);
+  }
+  const std::string section = type.section;
+  services_.emplace(section, ServiceEntry{std::move(type), provider});
+}
+
+bool PluginRegistry::has_service(const std::string& section) const {
+  return services_.count(section) != 0;
+}
+
+std::vector<std::string> PluginRegistry::service_names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, entry] : services_) names.push_back(name);
+  return names;
+}
+
+const ServiceType& PluginRegistry::service(const std::string& section) const {
+  const auto it = services_.find(section);
+  if (it != services_.end()) return it->second.type;
+  throw ConfigError("no loaded plugin provides a service for section '" + section + "'" +
+                    did_you_mean(section, service_names()));
+}
+
+std::shared_ptr<Service> PluginRegistry::make_service(const ServiceSection& section) const {
+  const ServiceType& type = service(section.name);
+  std::unique_ptr<Service> made = type.make(section);
+  if (!made) throw ConfigError("service '" + section.name + "': its factory returned nothing");
+  // The deleter holds the plugin library, so the service's code outlives it.
+  std::shared_ptr<const void> keep = type.library;
+  return std::shared_ptr<Service>(made.release(), [keep](Service* s) { delete s; });
 }
 
 }  // namespace ganglion

@@ -30,7 +30,8 @@ struct LoadedPlugin {
   std::string name;
   std::string version;
   std::filesystem::path path;
-  std::vector<std::string> types;  ///< names of the types it provides
+  std::vector<std::string> types;     ///< names of the types it provides
+  std::vector<std::string> services;  ///< sections of the services it provides
 };
 
 /// Registry of component types, from plugins or registered directly.
@@ -62,6 +63,18 @@ class PluginRegistry {
   bool has(const std::string& name) const;
   /// Every registered type name, sorted.
   std::vector<std::string> type_names() const;
+  /// Registers a service directly (the runtime's own `record`, tests).
+  void add_service(ServiceType type, const std::string& provider = "built-in");
+  /// The service handling config section `section`; throws ConfigError with
+  /// suggestions if no loaded plugin provides one.
+  const ServiceType& service(const std::string& section) const;
+  /// True if a service handles `section`.
+  bool has_service(const std::string& section) const;
+  /// Every registered service section, sorted.
+  std::vector<std::string> service_names() const;
+  /// Makes the service for `section` (kept alive with its plugin library).
+  std::shared_ptr<Service> make_service(const ServiceSection& section) const;
+
   /// Plugins loaded so far, in load order.
   const std::vector<LoadedPlugin>& plugins() const { return plugins_; }
 
@@ -72,7 +85,12 @@ class PluginRegistry {
   };
   struct Library;  // a loaded shared library (Boost.DLL), kept alive by the types made from it
 
+  struct ServiceEntry {
+    ServiceType type;
+    std::string provider;
+  };
   std::map<std::string, Entry> types_;
+  std::map<std::string, ServiceEntry> services_;
   std::vector<LoadedPlugin> plugins_;
   std::vector<std::shared_ptr<Library>> libraries_;
 };

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "runtime/channel.hpp"
 
@@ -29,10 +30,21 @@ concept FieldVisitable = requires(const T& t) {
 template <class T>
 concept Recordable = std::is_arithmetic_v<T> || FieldVisitable<T>;
 
+/// One sample of a recording tap, flattened to numbers.
+struct TapRow {
+  std::int64_t stamp_ns = 0;
+  std::uint64_t seq = 0;
+  std::vector<double> values;      ///< every scalar field, in visit_fields order
+  std::vector<std::string> names;  ///< their names ("q[0]"), filled only when asked
+};
+
 /// Type-erased reader side of a recording tap (one non-RT thread).
 class RecordingTap {
  public:
   virtual ~RecordingTap() = default;
+  /// Takes the oldest queued sample into `row` (its names too if
+  /// `with_names`); false if none is queued. Allocates (non-RT side).
+  virtual bool pop(TapRow& row, bool with_names) = 0;
   /// Writes every queued sample as a CSV row "t,seq,fields..." (a header
   /// row first, from the first sample's sizes). Returns rows written.
   virtual std::size_t drain(std::FILE* out) = 0;
@@ -95,6 +107,20 @@ class TypedRecordingTap final : public RecordingTap {
     return rows;
   }
   std::uint64_t dropped() const override { return queue_.dropped(); }
+
+  bool pop(TapRow& row, bool with_names) override {
+    Sample<T> s;
+    if (!queue_.pop(s)) return false;
+    row.stamp_ns = s.stamp_ns;
+    row.seq = s.seq;
+    row.values.clear();
+    row.names.clear();
+    detail::for_each_field(s.value, [&](const std::string& n, double x) {
+      row.values.push_back(x);
+      if (with_names) row.names.push_back(n);
+    });
+    return true;
+  }
 
  private:
   QueueChannel<T> queue_;

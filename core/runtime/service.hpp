@@ -10,8 +10,10 @@
 /// Life of a service, driven by whoever runs the graph (`ganglion run`, tests):
 ///
 ///   make(section)            configuration time: parse and check the section (may throw
-///                            ConfigError naming file:line:column, what was expected, what found)
-///   attach(graph)            before Graph::finalize(): add taps and feeds (may throw)
+///                            ConfigError naming file:line:column, what was expected, what found);
+///                            no threads, files or network yet (`ganglion check` makes services)
+///   attach(graph)            before Graph::finalize(): add taps and feeds (may throw); the
+///                            builders do this and keep the service in Graph::services()
 ///   start(run)               after the executor has started (may throw: the run is stopped)
 ///   poll()                   repeatedly from the driving thread: between the slices of a
 ///                            deterministic run (so a recorder loses nothing), about every
@@ -83,6 +85,7 @@ struct ServiceType {
   std::string section;  ///< the config key it handles: "dds"
   std::string doc;      ///< one line for `ganglion list`
   std::function<std::unique_ptr<Service>(const ServiceSection&)> make;
+  std::shared_ptr<const void> library;  ///< set by the registry: the plugin that provides it
 };
 
 }  // namespace ganglion

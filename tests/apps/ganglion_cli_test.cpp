@@ -157,3 +157,43 @@ TEST_CASE("a run that faults exits 1 and says the graph is in its safe state") {
   CHECK(r.err.find("run stopped: ") != std::string::npos);
   CHECK(r.err.find("not finite") != std::string::npos);
 }
+
+TEST_CASE("the record service writes one CSV of several groups' ports, losing nothing") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_record_test";
+  std::filesystem::create_directories(dir);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);  // the section's file is relative to the working directory
+  const std::string config = kConfigs + "/good/recorded.yaml";
+  const Result r = ganglion_cli({"run", config, "--deterministic", "--duration", "2",
+                                 "--plugin-path", kPlugins});
+  const std::string first = read("recorded.csv");
+  const Result again = ganglion_cli({"run", config, "--deterministic", "--duration", "2",
+                                     "--plugin-path", kPlugins});
+  const std::string second = read("recorded.csv");
+  std::filesystem::current_path(cwd);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  REQUIRE(again.code == 0);
+  CHECK(r.out.find("record: 2000 rows written to recorded.csv") != std::string::npos);
+  CHECK(first == second);  // deterministic runs record the same bytes
+
+  std::istringstream in(first);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "t,fast_count.out.seq,fast_count.out.value,slow_count.out.seq,"
+                "slow_count.out.value,doubled.out.seq,doubled.out.value");
+  // Rows at the fastest group's rate (1 kHz, the default): every fast sample
+  // in order, the slow group's newest sample at each row's time.
+  int rows = 0;
+  bool consistent = true;
+  while (std::getline(in, line)) {
+    double t = 0, fs = 0, fv = 0, ss = 0, sv = 0, ds = 0, dv = 0;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &t, &fs, &fv, &ss, &sv, &ds,
+                        &dv) == 7);
+    consistent = consistent && fs == rows + 1 && fv == rows + 1 && ds == rows + 1 &&
+                 dv == 2.0 * (rows + 1) && ss == rows / 10 + 1 && sv == ss &&
+                 std::abs(t - rows * 1e-3) < 1e-12;
+    ++rows;
+  }
+  CHECK(consistent);
+  CHECK(rows == 2000);
+}

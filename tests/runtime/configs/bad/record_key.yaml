@@ -1,0 +1,10 @@
+ganglion: 1
+plugins: [ganglion_test_plugin]
+threads:
+  control: {rate_hz: 1000}
+components:
+  src: {type: test.counter}
+record:
+  file: x.csv
+  rate_hx: 100
+  ports: [src.out]
