@@ -18,6 +18,7 @@ PACKAGES=(
   liborocos-kdl-dev
   libreaderwriterqueue-dev
   rt-tests
+  gnuplot-nox fonts-dejavu-core
 )
 
 missing=()

@@ -22,6 +22,7 @@
 #include "runtime/graph_loader.hpp"
 #include "runtime/realtime_executor.hpp"
 #include "runtime/run_view.hpp"
+#include "plot.hpp"
 
 namespace ganglion::cli {
 
@@ -43,6 +44,7 @@ const char* kUsage =
     "  check FILE   validate a graph without running it\n"
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
+    "  plot CSV     draw PNG figures of a recording (the record service's CSV)\n"
     "\n"
     "'ganglion <command> --help' describes a command's options.\n";
 
@@ -179,6 +181,27 @@ int cmd_list(const std::vector<std::string>& args, std::ostream& out, std::ostre
     out << "  " << s << ": — " << registry.service(s).doc << "\n";
   }
   return failures == 0 ? kOk : kUserError;
+}
+
+int cmd_plot(const std::vector<std::string>& args, std::ostream& out) {
+  const std::string usage = "usage: ganglion plot RUN.csv [--output DIR]";
+  po::options_description options("plot options");
+  options.add_options()("help,h", "show this help")("csv", po::value<std::string>(),
+                                                   "a recording (CSV with a header row)")(
+      "output,o", po::value<std::string>(),
+      "directory for the PNGs (default: next to the CSV, <name>_plots/)");
+  po::positional_options_description pos;
+  pos.add("csv", 1);
+  const Parsed p = parse(args, options, pos, usage, out);
+  if (p.help) return kOk;
+  if (!p.vars.count("csv")) throw UsageError("a recording RUN.csv is required\n" + usage);
+  const fs::path csv = p.vars["csv"].as<std::string>();
+  const fs::path dir = p.vars.count("output")
+                           ? fs::path(p.vars["output"].as<std::string>())
+                           : csv.parent_path() / (csv.stem().string() + "_plots");
+  const PlotResult r = plot_csv(csv, dir);
+  for (const auto& f : r.figures) out << f.string() << "\n";
+  return kOk;
 }
 
 void drain_logs(Graph& graph, std::ostream& err) {
@@ -432,6 +455,7 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     if (command == "check") return cmd_check(args, out);
     if (command == "list") return cmd_list(args, out, err);
     if (command == "graph") return cmd_graph(args, out);
+    if (command == "plot") return cmd_plot(args, out);
     err << "ganglion: unknown command '" << command << "'\n" << kUsage;
     return kUsageError;
   } catch (const UsageError& e) {

@@ -2,6 +2,7 @@
 // deterministic run that reproduces the in-process result bit for bit.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -196,4 +197,46 @@ TEST_CASE("the record service writes one CSV of several groups' ports, losing no
   }
   CHECK(consistent);
   CHECK(rows == 2000);
+}
+
+TEST_CASE("plot draws joint, error, effort and task figures of a recording as PNG") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_plot_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto csv = dir / "run.csv";
+  {
+    std::ofstream f(csv);
+    f << "t,robot.state.seq,robot.state.q[0],robot.state.q[1],robot.state.qdot[0],"
+         "robot.state.qdot[1],robot.state.effort[0],robot.state.effort[1],"
+         "plan.reference.seq,plan.reference.q[0],plan.reference.q[1],plan.reference.qdot[0],"
+         "plan.reference.qdot[1],plan.reference.qddot[0],plan.reference.qddot[1],"
+         "plan.reference.effort[0],plan.reference.effort[1],ctrl.effort.seq,ctrl.effort.tau[0],"
+         "ctrl.effort.tau[1],fk.pose.seq,fk.pose.position[0],fk.pose.position[1],"
+         "fk.pose.position[2],fk.pose.orientation[0],fk.pose.orientation[1],"
+         "fk.pose.orientation[2],fk.pose.orientation[3]\n";
+    for (int k = 0; k < 50; ++k) {
+      const double t = k * 0.01;
+      f << t << "," << k + 1 << "," << std::sin(t) << "," << std::cos(t) << ",0,0,0,0," << k + 1
+        << ",1,1,0,0,0,0,0,0," << k + 1 << "," << t << "," << -t << "," << k + 1 << ",0.3,0,"
+        << 0.5 + t << ",0,0,0,1\n";
+    }
+  }
+  const Result r = ganglion_cli({"plot", csv.string()});
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  for (const char* name :
+       {"joints.png", "velocities.png", "errors.png", "efforts.png", "task.png", "orientation.png"}) {
+    CAPTURE(name);
+    const std::string png = read((dir / "run_plots" / name).string());
+    REQUIRE(png.size() > 1000);
+    CHECK(png.substr(1, 3) == "PNG");
+    CHECK(r.out.find(name) != std::string::npos);
+  }
+  // The script shows what was drawn: the error panel subtracts measured from reference.
+  CHECK(read((dir / "run_plots" / "plot.gp").string()).find("($10-$3)") != std::string::npos);
+
+  const auto bad = dir / "bad.csv";
+  std::ofstream(bad) << "not,a,recording\n";
+  const Result e = ganglion_cli({"plot", bad.string()});
+  CHECK(e.code == 1);
+  CHECK(e.err.find("is not a recording") != std::string::npos);
 }
