@@ -44,7 +44,7 @@
     <child link="link3"/>
     <origin xyz="0.4 0 0.2" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.3" velocity="0.5" effort="200"/>
+    <limit lower="-0.3" upper="0.3" velocity="0.5" effort="200"/>
   </joint>
   <link name="link3">
     <inertial>

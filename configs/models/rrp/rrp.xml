@@ -17,7 +17,7 @@
         <inertial pos="0.2 0 0" mass="2.0"
                   diaginertia="0.0016 0.027466666666666667 0.027466666666666667"/>
         <body name="link3" pos="0.4 0 0.2">
-          <joint name="joint3" type="slide" axis="0 0 1" range="0 0.3"/>
+          <joint name="joint3" type="slide" axis="0 0 1" range="-0.3 0.3"/>
           <inertial pos="0 0 -0.2" mass="1.0"
                     diaginertia="0.013466666666666667 0.013466666666666667 0.00026666666666666668"/>
         </body>

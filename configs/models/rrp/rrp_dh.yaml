@@ -4,7 +4,7 @@
 #   1-2: a a2, alpha 0,    d 0,         theta2*
 #   2-e: a 0,  alpha 0,    d l3 + d3*,  theta 0     (prismatic, offset l3)
 # The report gives symbols only; our values: d0 = 0.5, a1 = 0.5, a2 = 0.4, l3 = 0.2 m,
-# d3 in [0, 0.3] m; masses 3, 2, 1 kg (see README.md). Units: m, rad, kg, kg*m^2.
+# d3 in [-0.3, 0.3] m; masses 3, 2, 1 kg (see README.md). Units: m, rad, kg, kg*m^2.
 name: rrp
 convention: standard
 gravity: [0, 0, -9.81]
@@ -33,7 +33,7 @@ joints:
     link: link3
     type: prismatic
     d: 0.2      # l3: d_3 (DH) = q3 + l3
-    limits: {lower: 0, upper: 0.3, velocity: 0.5, acceleration: 2, jerk: 100, effort: 200}
+    limits: {lower: -0.3, upper: 0.3, velocity: 0.5, acceleration: 2, jerk: 100, effort: 200}
     inertial:   # square bar 0.4 m long (side 0.04 m) ending at the end effector, along z
       mass: 1.0
       com: [0, 0, -0.2]
