@@ -68,4 +68,12 @@ TEST_CASE("The Panda's sigmoid friction: zero at rest, bounded, slope at rest") 
     ganglion::joint_friction(m, d, qd);
     CHECK(guard.count() == 0);
   }
+  // The shipped DH model carries the same identified parameters.
+  const ganglion::Model dh = ganglion::test::load_model("panda/panda_dh.yaml");
+  for (std::size_t i = 0; i < 7; ++i) {
+    CAPTURE(i);
+    CHECK(dh.joints[i].drive.sigmoid_amplitude == p[i][0]);
+    CHECK(dh.joints[i].drive.sigmoid_offset == p[i][1]);
+    CHECK(dh.joints[i].drive.sigmoid_steepness == p[i][2]);
+  }
 }
