@@ -1,0 +1,70 @@
+#include "kinematics/forward_kinematics.hpp"
+
+#include <Eigen/Geometry>
+
+#include "robotics/kinematics/forward_kinematics.hpp"
+#include "robotics/kinematics/jacobian.hpp"
+#include "robotics/model/model_file.hpp"
+#include "runtime/errors.hpp"
+
+namespace ganglion::components {
+
+ForwardKinematics::ForwardKinematics() = default;
+ForwardKinematics::~ForwardKinematics() = default;
+
+std::vector<ParamSpec> ForwardKinematics::param_specs() {
+  return {
+      {"model", ParamType::path, std::nullopt, -1e300, 1e300, "",
+       "robot model file: URDF (.urdf) or DH table (.yaml)"},
+      {"frame", ParamType::string, std::nullopt, -1e300, 1e300, "",
+       "name of the model frame to publish (e.g. 'flange')"},
+  };
+}
+
+void ForwardKinematics::on_configure(const Params& params) {
+  const std::string& file = params.path("model");
+  try {
+    model_ = std::make_unique<Model>(load_model_file(file));
+  } catch (const std::exception& e) {
+    throw ConfigError("parameter 'model': cannot load '" + file + "': " + e.what());
+  }
+  const std::string& name = params.string("frame");
+  frame_ = model_->find_frame(name);
+  if (frame_ < 0) {
+    std::string known;
+    for (int i = 0; i < model_->nframes(); ++i) {
+      known += (i == 0 ? "" : ", ") + model_->frames[static_cast<std::size_t>(i)].name;
+    }
+    throw ConfigError("parameter 'frame': model '" + file + "' has no frame '" + name +
+                      "' (frames: " + known + ")");
+  }
+  data_ = std::make_unique<Data>(*model_);
+}
+
+UpdateStatus ForwardKinematics::update(const Tick&) noexcept {
+  if (!state.is_fresh()) return UpdateStatus::ok;
+  const JointState& s = state.value();
+  const int n = model_->nq();
+  if (s.size() != n || s.qdot.size() != n) {
+    fault("state has the wrong number of joints for the model");
+    return UpdateStatus::fault;
+  }
+  if (!s.q.allFinite() || !s.qdot.allFinite()) {
+    fault("state is not finite");
+    return UpdateStatus::fault;
+  }
+  const Eigen::Isometry3d& T = frame_forward_kinematics(*model_, *data_, s.q, frame_);
+  Pose& p = pose.value();
+  p.position = T.translation();
+  p.orientation = Eigen::Quaterniond(T.linear());
+  p.orientation.normalize();
+  pose.commit();
+  const Jacobian& J = frame_jacobian(*model_, *data_, frame_, ReferenceFrame::kWorldAligned);
+  Twist& v = twist.value();
+  v.linear.noalias() = J.topRows<3>() * s.qdot;
+  v.angular.noalias() = J.bottomRows<3>() * s.qdot;
+  twist.commit();
+  return UpdateStatus::ok;
+}
+
+}  // namespace ganglion::components
