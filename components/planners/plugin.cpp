@@ -1,5 +1,7 @@
 // The ganglion_planners plugin: the standard planners components.
 #include "runtime/plugin.hpp"
+#include "planners/cartesian_path.hpp"
+#include "planners/joint_trajectory.hpp"
 #include "planners/step.hpp"
 
 namespace {
@@ -9,7 +11,8 @@ ganglion::PluginDescriptor describe() {
   return {"ganglion_planners",
           GANGLION_PLUGIN_VERSION,
           ganglion::kRuntimeAbiVersion,
-          {ganglion::component_type<Step>()}};
+          {ganglion::component_type<Step>(), ganglion::component_type<JointTrajectory>(),
+           ganglion::component_type<CartesianPathPlanner>()}};
 }
 
 }  // namespace

@@ -1,0 +1,292 @@
+#include "planners/cartesian_path.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "robotics/trajectory/trapezoidal_profile.hpp"
+#include "runtime/errors.hpp"
+
+namespace ganglion::components {
+
+namespace {
+
+std::string num(double x) {
+  return to_string(ParamValue{x});
+}
+
+/// Below this length (m) and angle (rad) a segment does not move.
+constexpr double kStill = 1e-12;
+
+}  // namespace
+
+std::vector<ParamSpec> CartesianPathPlanner::param_specs() {
+  return {
+      {"profile", ParamType::string, std::string("quintic"), 0.0, 0.0, "",
+       "time scaling: 'quintic' (needs times), 'trapezoid' or 'jerk_limited' (need limits)"},
+      {"positions", ParamType::real_vector, std::nullopt, -1e6, 1e6, "m",
+       "waypoint positions, rows of 3 (x, y, z), base frame"},
+      {"orientations", ParamType::real_vector, std::nullopt, -2.0, 2.0, "",
+       "waypoint orientations, rows of 4: unit quaternion (w, x, y, z), base frame"},
+      {"times", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "s",
+       "quintic: arrival time of each waypoint since start_time (one per row, increasing)"},
+      {"max_linear_velocity", ParamType::real, 0.0, 0.0, 1e6, "m/s",
+       "trapezoid, jerk_limited: speed bound along the line (> 0)"},
+      {"max_linear_acceleration", ParamType::real, 0.0, 0.0, 1e9, "m/s^2",
+       "trapezoid, jerk_limited: acceleration bound along the line (> 0)"},
+      {"max_linear_jerk", ParamType::real, 0.0, 0.0, 1e12, "m/s^3",
+       "jerk_limited: jerk bound along the line (> 0)"},
+      {"max_angular_velocity", ParamType::real, 0.0, 0.0, 1e6, "rad/s",
+       "trapezoid, jerk_limited: angular speed bound (> 0)"},
+      {"max_angular_acceleration", ParamType::real, 0.0, 0.0, 1e9, "rad/s^2",
+       "trapezoid, jerk_limited: angular acceleration bound (> 0)"},
+      {"max_angular_jerk", ParamType::real, 0.0, 0.0, 1e12, "rad/s^3",
+       "jerk_limited: angular jerk bound (> 0)"},
+      {"start_time", ParamType::real, 0.0, 0.0, 1e9, "s",
+       "time of the trajectory clock's zero, s since the run started"},
+  };
+}
+
+void CartesianPathPlanner::on_configure(const Params& params) {
+  const std::string& p = params.string("profile");
+  if (p == "quintic") {
+    profile_ = Profile::quintic;
+  } else if (p == "trapezoid") {
+    profile_ = Profile::trapezoid;
+  } else if (p == "jerk_limited") {
+    profile_ = Profile::jerk_limited;
+  } else {
+    throw ConfigError("parameter 'profile' must be 'quintic', 'trapezoid' or 'jerk_limited', "
+                      "found '" + p + "'");
+  }
+  const auto pos = params.reals("positions");
+  const auto ori = params.reals("orientations");
+  if (pos.empty() || pos.size() % 3 != 0) {
+    throw ConfigError("parameter 'positions' must hold whole rows of 3 (x, y, z), at least one, "
+                      "found " + std::to_string(pos.size()) + " entries");
+  }
+  const std::size_t m = pos.size() / 3;
+  if (ori.size() != 4 * m) {
+    throw ConfigError("parameter 'orientations' must hold one row of 4 (w, x, y, z) per waypoint (" +
+                      std::to_string(m) + " rows, " + std::to_string(4 * m) + " entries), found " +
+                      std::to_string(ori.size()) + " entries");
+  }
+  waypoints_.assign(m, Pose{});
+  for (std::size_t k = 0; k < m; ++k) {
+    Pose& w = waypoints_[k];
+    w.position = Eigen::Vector3d(pos[3 * k], pos[3 * k + 1], pos[3 * k + 2]);
+    w.orientation = Eigen::Quaterniond(ori[4 * k], ori[4 * k + 1], ori[4 * k + 2], ori[4 * k + 3]);
+    const double norm = w.orientation.norm();
+    if (!(std::abs(norm - 1.0) <= 1e-3)) {
+      throw ConfigError("parameter 'orientations' row " + std::to_string(k) +
+                        " must be a unit quaternion (w, x, y, z), found norm " + num(norm));
+    }
+    w.orientation.normalize();
+    // Same hemisphere as the previous waypoint: no sign flips in the output.
+    if (k > 0 && w.orientation.dot(waypoints_[k - 1].orientation) < 0.0) {
+      w.orientation.coeffs() *= -1.0;
+    }
+  }
+  times_ = params.reals("times");
+  start_time_ = params.real("start_time");
+  if (profile_ == Profile::quintic) {
+    if (times_.size() != m) {
+      throw ConfigError("parameter 'times' must have one arrival time per waypoint (" +
+                        std::to_string(m) + "), found " + std::to_string(times_.size()));
+    }
+    for (std::size_t k = 1; k < m; ++k) {
+      if (!(times_[k] > times_[k - 1])) {
+        throw ConfigError("parameter 'times' must be strictly increasing, found " +
+                          num(times_[k - 1]) + " then " + num(times_[k]) + " at entry " +
+                          std::to_string(k));
+      }
+    }
+  } else if (!times_.empty()) {
+    throw ConfigError("parameter 'times' is for profile 'quintic'; profile '" + p +
+                      "' takes its durations from the limits");
+  }
+  limits_.linear_velocity = params.real("max_linear_velocity");
+  limits_.linear_acceleration = params.real("max_linear_acceleration");
+  limits_.linear_jerk = params.real("max_linear_jerk");
+  limits_.angular_velocity = params.real("max_angular_velocity");
+  limits_.angular_acceleration = params.real("max_angular_acceleration");
+  limits_.angular_jerk = params.real("max_angular_jerk");
+  auto need = [&](const char* name, double v) {
+    if (!(v > 0.0)) {
+      throw ConfigError(std::string("parameter '") + name + "' must be > 0 for profile '" + p +
+                        "', found " + num(v));
+    }
+  };
+  auto refuse = [&](const char* name, double v) {
+    if (v != 0.0) {
+      throw ConfigError(std::string("parameter '") + name + "' is not used by profile '" + p +
+                        "'");
+    }
+  };
+  if (profile_ == Profile::quintic) {
+    refuse("max_linear_velocity", limits_.linear_velocity);
+    refuse("max_linear_acceleration", limits_.linear_acceleration);
+    refuse("max_linear_jerk", limits_.linear_jerk);
+    refuse("max_angular_velocity", limits_.angular_velocity);
+    refuse("max_angular_acceleration", limits_.angular_acceleration);
+    refuse("max_angular_jerk", limits_.angular_jerk);
+  } else {
+    need("max_linear_velocity", limits_.linear_velocity);
+    need("max_linear_acceleration", limits_.linear_acceleration);
+    need("max_angular_velocity", limits_.angular_velocity);
+    need("max_angular_acceleration", limits_.angular_acceleration);
+    if (profile_ == Profile::jerk_limited) {
+      need("max_linear_jerk", limits_.linear_jerk);
+      need("max_angular_jerk", limits_.angular_jerk);
+    } else {
+      refuse("max_linear_jerk", limits_.linear_jerk);
+      refuse("max_angular_jerk", limits_.angular_jerk);
+    }
+  }
+  segments_.assign(m, Segment{});
+  used_ = 0;
+  planned_ = false;
+  // Check the plan from waypoint 0 now, so that a bad one fails at configure.
+  if (m >= 2 && !plan(waypoints_[0], false, 0.0)) {
+    throw ConfigError("the jerk-limited generator failed on the waypoints");
+  }
+  planned_ = false;
+}
+
+void CartesianPathPlanner::on_activate() {
+  planned_ = false;
+  used_ = 0;
+  if (!pose.connected()) {
+    if (waypoints_.size() < 2) {
+      throw ConfigError(
+          label() + ": parameters 'positions'/'orientations' need at least 2 waypoints when the 'pose' "
+          "input is not connected (with it, the path starts at the measured pose)");
+    }
+    plan(waypoints_[0], false, 0.0);
+  }
+}
+
+bool CartesianPathPlanner::plan_segment(std::size_t index, const Pose& from, const Pose& to,
+                                        double t0, double t1) {
+  Segment& s = segments_[index];
+  s.path = trajectory::CartesianPath(from, to);
+  s.t0 = t0;
+  const double L = s.path.length(), th = s.path.angle();
+  switch (profile_) {
+    case Profile::quintic:
+      s.t1 = t1;
+      s.quintic = trajectory::QuinticPolynomial(t0, t1, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
+      return true;
+    case Profile::trapezoid: {
+      if (L < kStill && th < kStill) {
+        s.t1 = t0;
+        return true;
+      }
+      double vmax = std::numeric_limits<double>::infinity(), amax = vmax;
+      if (L >= kStill) {
+        vmax = std::min(vmax, limits_.linear_velocity / L);
+        amax = std::min(amax, limits_.linear_acceleration / L);
+      }
+      if (th >= kStill) {
+        vmax = std::min(vmax, limits_.angular_velocity / th);
+        amax = std::min(amax, limits_.angular_acceleration / th);
+      }
+      s.trapezoid = trajectory::TrapezoidalProfile(0.0, 1.0, vmax, amax, 0.0, t0).lspb();
+      s.t1 = s.trapezoid.tf();
+      return true;
+    }
+    case Profile::jerk_limited: {
+      if (trajectory::is_error(s.jerk.plan(s.path, limits_))) return false;
+      s.t1 = t0 + s.jerk.duration();
+      return true;
+    }
+  }
+  return false;
+}
+
+bool CartesianPathPlanner::plan(const Pose& start, bool measured, double t0) {
+  start_pose_ = start;
+  const std::size_t m = waypoints_.size();
+  used_ = 0;
+  double t = t0;
+  const Pose* from = &start_pose_;
+  for (std::size_t k = measured ? 0 : 1; k < m; ++k) {
+    const double t1 = profile_ == Profile::quintic ? times_[k] : 0.0;
+    if (profile_ == Profile::quintic && k == (measured ? 0 : 1)) {
+      t = measured ? t0 : times_[0];
+    }
+    if (!plan_segment(used_, *from, waypoints_[k], t, t1)) return false;
+    t = segments_[used_].t1;
+    from = &waypoints_[k];
+    ++used_;
+  }
+  planned_ = true;
+  return true;
+}
+
+void CartesianPathPlanner::sample(double t, CartesianCommand& out) const noexcept {
+  out.twist = Twist{};
+  out.linear_accel.setZero();
+  out.angular_accel.setZero();
+  if (used_ == 0 || t < segments_[0].t0) {
+    out.pose = used_ == 0 ? start_pose_ : segments_[0].path.start();
+    return;
+  }
+  for (std::size_t k = 0; k < used_; ++k) {
+    const Segment& s = segments_[k];
+    if (t >= s.t1) continue;
+    trajectory::CartesianState c;
+    switch (profile_) {
+      case Profile::quintic:
+        c = s.path.at(s.quintic.sample(t));
+        break;
+      case Profile::trapezoid:
+        c = s.path.at(s.trapezoid.sample(t));
+        break;
+      case Profile::jerk_limited:
+        c = s.jerk.at(t - s.t0);
+        break;
+    }
+    out.pose = c.pose;
+    out.twist = c.velocity;
+    out.linear_accel = c.linear_acceleration;
+    out.angular_accel = c.angular_acceleration;
+    return;
+  }
+  out.pose = segments_[used_ - 1].path.end();
+}
+
+UpdateStatus CartesianPathPlanner::update(const Tick& tick) noexcept {
+  const double t = tick.time() - start_time_;
+  if (!planned_) {
+    if (!pose.has_value()) return UpdateStatus::ok;  // wait for the first measured pose
+    const Pose& measured = pose.value();
+    if (!measured.position.allFinite() || !measured.orientation.coeffs().allFinite() ||
+        !(measured.orientation.norm() > 0.5)) {
+      fault("measured pose is not finite or not a unit quaternion");
+      return UpdateStatus::fault;
+    }
+    const double t0 = t > 0.0 ? t : 0.0;
+    if (profile_ == Profile::quintic && t0 >= times_[0]) {
+      fault("first measured pose arrived at or after the first waypoint's time");
+      return UpdateStatus::fault;
+    }
+    Pose start = measured;
+    start.orientation.normalize();
+    bool ok = false;
+    try {  // cannot throw for these arguments; kept for safety, off the normal path
+      ok = plan(start, true, t0);
+    } catch (...) {
+      ok = false;
+    }
+    if (!ok) {
+      fault("planning from the measured pose failed");
+      return UpdateStatus::fault;
+    }
+  }
+  sample(t, reference.value());
+  reference.commit();
+  return UpdateStatus::ok;
+}
+
+}  // namespace ganglion::components
