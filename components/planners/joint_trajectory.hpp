@@ -32,7 +32,9 @@ namespace ganglion::components {
 ///    zero); the acceleration there is zero. C2.
 ///  - "cubic_spline": a C2 cubic spline per joint through the waypoints at
 ///    `times`, clamped to zero velocity at the first and last waypoint (the
-///    via velocities follow from continuity of acceleration).
+///    via velocities follow from continuity of acceleration). Its
+///    acceleration at the first and last waypoint is in general not zero, so
+///    the reference's qddot jumps there (to and from the held waypoint).
 ///  - "trapezoid": rest to rest between consecutive waypoints, each segment
 ///    the minimum-time trapezoid under `max_velocity` / `max_acceleration`,
 ///    all joints synchronised to the slowest (SynchronizedTrapezoid).
