@@ -47,11 +47,11 @@ class VelocityEstimator final : public Component {
   UpdateStatus update(const Tick& tick) noexcept override;
 
  private:
-  double tau_ = 0.0;           // filter time constant 1 / (2 pi f_c), s
-  bool primed_ = false;        // a previous sample exists
-  std::int64_t last_ns_ = 0;   // stamp of the previous sample, ns
-  JointVector last_q_;         // previous q (n)
-  JointVector qdot_;           // current estimate (n)
+  double tau_ = 0.0;          // filter time constant 1 / (2 pi f_c), s
+  bool primed_ = false;       // a previous sample exists
+  std::int64_t last_ns_ = 0;  // stamp of the previous sample, ns
+  JointVector last_q_;        // previous q (n)
+  JointVector qdot_;          // current estimate (n)
 };
 
 }  // namespace ganglion::components

@@ -1,6 +1,7 @@
 #include "kinematics/forward_kinematics.hpp"
 
 #include <Eigen/Geometry>
+#include <limits>
 
 #include "robotics/kinematics/forward_kinematics.hpp"
 #include "robotics/kinematics/jacobian.hpp"
@@ -9,14 +10,18 @@
 
 namespace ganglion::components {
 
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
 ForwardKinematics::ForwardKinematics() = default;
 ForwardKinematics::~ForwardKinematics() = default;
 
 std::vector<ParamSpec> ForwardKinematics::param_specs() {
   return {
-      {"model", ParamType::path, std::nullopt, -1e300, 1e300, "",
+      {"model", ParamType::path, std::nullopt, -kInf, kInf, "",
        "robot model file: URDF (.urdf) or DH table (.yaml)"},
-      {"frame", ParamType::string, std::nullopt, -1e300, 1e300, "",
+      {"frame", ParamType::string, std::nullopt, -kInf, kInf, "",
        "name of the model frame to publish (e.g. 'flange')"},
   };
 }

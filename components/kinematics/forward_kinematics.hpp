@@ -34,7 +34,8 @@ class ForwardKinematics final : public Component {
 
   Input<JointState> state{this, "state", "measured joint state (n, model joint order)"};
   Output<Pose> pose{this, "pose", "pose of the frame in the base frame"};
-  Output<Twist> twist{this, "twist", "velocity of the frame origin and angular velocity, base frame"};
+  Output<Twist> twist{this, "twist",
+                      "velocity of the frame origin and angular velocity, base frame"};
 
   /// The loaded model (valid after configure).
   const Model& model() const { return *model_; }

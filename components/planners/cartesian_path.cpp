@@ -10,6 +10,10 @@
 namespace ganglion::components {
 
 namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+namespace {
 
 std::string num(double x) {
   return to_string(ParamValue{x});
@@ -22,7 +26,7 @@ constexpr double kStill = 1e-12;
 
 std::vector<ParamSpec> CartesianPathPlanner::param_specs() {
   return {
-      {"profile", ParamType::string, std::string("quintic"), 0.0, 0.0, "",
+      {"profile", ParamType::string, std::string("quintic"), -kInf, kInf, "",
        "time scaling: 'quintic' (needs times), 'trapezoid' or 'jerk_limited' (need limits)"},
       {"positions", ParamType::real_vector, std::nullopt, -1e6, 1e6, "m",
        "waypoint positions, rows of 3 (x, y, z), base frame"},
@@ -56,20 +60,25 @@ void CartesianPathPlanner::on_configure(const Params& params) {
   } else if (p == "jerk_limited") {
     profile_ = Profile::jerk_limited;
   } else {
-    throw ConfigError("parameter 'profile' must be 'quintic', 'trapezoid' or 'jerk_limited', "
-                      "found '" + p + "'");
+    throw ConfigError(
+        "parameter 'profile' must be 'quintic', 'trapezoid' or 'jerk_limited', "
+        "found '" +
+        p + "'");
   }
   const auto pos = params.reals("positions");
   const auto ori = params.reals("orientations");
   if (pos.empty() || pos.size() % 3 != 0) {
-    throw ConfigError("parameter 'positions' must hold whole rows of 3 (x, y, z), at least one, "
-                      "found " + std::to_string(pos.size()) + " entries");
+    throw ConfigError(
+        "parameter 'positions' must hold whole rows of 3 (x, y, z), at least one, "
+        "found " +
+        std::to_string(pos.size()) + " entries");
   }
   const std::size_t m = pos.size() / 3;
   if (ori.size() != 4 * m) {
-    throw ConfigError("parameter 'orientations' must hold one row of 4 (w, x, y, z) per waypoint (" +
-                      std::to_string(m) + " rows, " + std::to_string(4 * m) + " entries), found " +
-                      std::to_string(ori.size()) + " entries");
+    throw ConfigError(
+        "parameter 'orientations' must hold one row of 4 (w, x, y, z) per waypoint (" +
+        std::to_string(m) + " rows, " + std::to_string(4 * m) + " entries), found " +
+        std::to_string(ori.size()) + " entries");
   }
   waypoints_.assign(m, Pose{});
   for (std::size_t k = 0; k < m; ++k) {
@@ -119,8 +128,7 @@ void CartesianPathPlanner::on_configure(const Params& params) {
   };
   auto refuse = [&](const char* name, double v) {
     if (v != 0.0) {
-      throw ConfigError(std::string("parameter '") + name + "' is not used by profile '" + p +
-                        "'");
+      throw ConfigError(std::string("parameter '") + name + "' is not used by profile '" + p + "'");
     }
   };
   if (profile_ == Profile::quintic) {
@@ -159,7 +167,8 @@ void CartesianPathPlanner::on_activate() {
   if (!pose.connected()) {
     if (waypoints_.size() < 2) {
       throw ConfigError(
-          label() + ": parameters 'positions'/'orientations' need at least 2 waypoints when the 'pose' "
+          label() +
+          ": parameters 'positions'/'orientations' need at least 2 waypoints when the 'pose' "
           "input is not connected (with it, the path starts at the measured pose)");
     }
     plan(waypoints_[0], false, 0.0);

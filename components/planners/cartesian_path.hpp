@@ -53,7 +53,8 @@ class CartesianPathPlanner final : public Component {
       "jerk_limited time scaling; optionally from the measured pose";
   static std::vector<ParamSpec> param_specs();
 
-  Input<Pose> pose{this, "pose",
+  Input<Pose> pose{this,
+                   "pose",
                    "measured pose of the frame (base frame); if connected, the path starts at "
                    "the first one received",
                    {.required = false}};
@@ -99,7 +100,7 @@ class CartesianPathPlanner final : public Component {
   std::vector<Pose> waypoints_;  // (m), base frame
   std::vector<double> times_;    // arrival times (m) for quintic, s
   trajectory::CartesianLimits limits_;
-  double start_time_ = 0.0;      // s
+  double start_time_ = 0.0;        // s
   std::vector<Segment> segments_;  // capacity m, preallocated
   std::size_t used_ = 0;           // segments planned
   Pose start_pose_;                // where the path starts

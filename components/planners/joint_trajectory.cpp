@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "robotics/model/model_file.hpp"
@@ -11,14 +12,18 @@
 namespace ganglion::components {
 
 namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+namespace {
 
 std::string num(double x) {
   return to_string(ParamValue{x});
 }
 
 /// A per-joint limit vector: the parameter, or the model's limits.
-JointVector limit_vector(const Params& params, const std::string& name, int n,
-                         const Model* model, double JointLimits::*field) {
+JointVector limit_vector(const Params& params, const std::string& name, int n, const Model* model,
+                         double JointLimits::*field) {
   const auto given = params.reals(name);
   JointVector v(n);
   if (!given.empty()) {
@@ -56,7 +61,7 @@ JointTrajectory::~JointTrajectory() = default;
 
 std::vector<ParamSpec> JointTrajectory::param_specs() {
   return {
-      {"profile", ParamType::string, std::string("quintic"), 0.0, 0.0, "",
+      {"profile", ParamType::string, std::string("quintic"), -kInf, kInf, "",
        "'quintic', 'cubic_spline' (need times) or 'trapezoid', 'jerk_limited' (need limits)"},
       {"waypoints", ParamType::real_vector, std::nullopt, -1e9, 1e9, "rad or m",
        "row-major, one row of n joint values per waypoint (m >= 2 rows); row 0 is the start"},
@@ -69,10 +74,11 @@ std::vector<ParamSpec> JointTrajectory::param_specs() {
       {"max_velocity", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "rad/s or m/s",
        "trapezoid, jerk_limited: |qdot| bound per joint (n); empty: the model's"},
       {"max_acceleration", ParamType::real_vector, std::vector<double>{}, 0.0, 1e12,
-       "rad/s^2 or m/s^2", "trapezoid, jerk_limited: |qddot| bound per joint (n); empty: the model's"},
+       "rad/s^2 or m/s^2",
+       "trapezoid, jerk_limited: |qddot| bound per joint (n); empty: the model's"},
       {"max_jerk", ParamType::real_vector, std::vector<double>{}, 0.0, 1e15, "rad/s^3 or m/s^3",
        "jerk_limited: |qdddot| bound per joint (n); empty: the model's"},
-      {"model", ParamType::path, std::string(), 0.0, 0.0, "",
+      {"model", ParamType::path, std::string(), -kInf, kInf, "",
        "robot model (URDF or DH yaml) for n and for limits not given; empty: none"},
       {"start_time", ParamType::real, 0.0, 0.0, 1e9, "s",
        "time of the trajectory clock's zero, s since the run started"},
@@ -90,8 +96,10 @@ void JointTrajectory::on_configure(const Params& params) {
   } else if (p == "jerk_limited") {
     profile_ = Profile::jerk_limited;
   } else {
-    throw ConfigError("parameter 'profile' must be 'quintic', 'cubic_spline', 'trapezoid' or "
-                      "'jerk_limited', found '" + p + "'");
+    throw ConfigError(
+        "parameter 'profile' must be 'quintic', 'cubic_spline', 'trapezoid' or "
+        "'jerk_limited', found '" +
+        p + "'");
   }
   std::unique_ptr<Model> model;
   const std::string& file = params.path("model");
@@ -169,8 +177,9 @@ void JointTrajectory::on_configure(const Params& params) {
     for (int j = 0; j < n; ++j) {
       if (vel[static_cast<std::size_t>(j)] != 0.0 ||
           vel[static_cast<std::size_t>((m_ - 1) * n + j)] != 0.0) {
-        throw ConfigError("parameter 'velocities': the first and last rows must be zero (the "
-                          "trajectory starts and ends at rest)");
+        throw ConfigError(
+            "parameter 'velocities': the first and last rows must be zero (the "
+            "trajectory starts and ends at rest)");
       }
     }
   }

@@ -56,8 +56,7 @@ class JointTrajectory final : public Component {
   JointTrajectory();
   ~JointTrajectory() override;
 
-  Output<JointCommand> reference{this, "reference",
-                                 "desired q, qdot, qddot (n); effort zero"};
+  Output<JointCommand> reference{this, "reference", "desired q, qdot, qddot (n); effort zero"};
 
   /// Total duration: time of the last waypoint on the trajectory clock, s.
   double duration() const { return knot_time_.back(); }
@@ -77,15 +76,15 @@ class JointTrajectory final : public Component {
   enum class Profile { quintic, cubic_spline, trapezoid, jerk_limited };
 
   Profile profile_ = Profile::quintic;
-  int n_ = 0;                      // joints
-  int m_ = 0;                      // waypoints
-  double start_time_ = 0.0;        // s
-  std::vector<double> knot_time_;  // arrival time of each waypoint (m), s
-  JointVector first_, last_;       // first and last waypoint (n)
-  std::vector<trajectory::QuinticPolynomial> quintic_;      // (m - 1) * n, segment-major
-  std::vector<trajectory::CubicSpline> spline_;             // n
+  int n_ = 0;                                           // joints
+  int m_ = 0;                                           // waypoints
+  double start_time_ = 0.0;                             // s
+  std::vector<double> knot_time_;                       // arrival time of each waypoint (m), s
+  JointVector first_, last_;                            // first and last waypoint (n)
+  std::vector<trajectory::QuinticPolynomial> quintic_;  // (m - 1) * n, segment-major
+  std::vector<trajectory::CubicSpline> spline_;         // n
   std::vector<trajectory::SynchronizedTrapezoid> trapezoid_;  // m - 1
-  std::vector<trajectory::Trajectory<>> jerk_;              // m - 1
+  std::vector<trajectory::Trajectory<>> jerk_;                // m - 1
 };
 
 }  // namespace ganglion::components

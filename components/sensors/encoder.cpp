@@ -1,11 +1,16 @@
 #include "sensors/encoder.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "runtime/errors.hpp"
 
 namespace ganglion::components {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
 
 std::vector<ParamSpec> Encoder::param_specs() {
   return {
@@ -15,7 +20,7 @@ std::vector<ParamSpec> Encoder::param_specs() {
        "standard deviation of the Gaussian position noise per joint (0: none); empty: none"},
       {"seed", ParamType::integer, std::int64_t{0}, 0.0, 9.2e18, "",
        "seed of the noise generator (std::mt19937_64), re-applied at every activation"},
-      {"pass_through", ParamType::boolean, false, 0.0, 1.0, "",
+      {"pass_through", ParamType::boolean, false, -kInf, kInf, "",
        "copy qdot and effort from the input (false: publish them as zero)"},
   };
 }

@@ -123,8 +123,8 @@ TEST_CASE("sinusoid: gain below and above the cut-off matches |H|") {
     // s -> (1 - z^-1) / T ~ j w + w^2 T / 2 changes |tau s + 1| by a relative
     // (w^2 tau T / 2) / (1 + (w tau)^2) <= w T / 4 = 0.8% at 50 Hz (0.3% found).
     const double h_continuous = w / std::sqrt(1.0 + w * tau * w * tau);
-    MESSAGE("f = " << f << " Hz: gain " << gain << ", discrete " << h_discrete
-                   << ", continuous " << h_continuous);
+    MESSAGE("f = " << f << " Hz: gain " << gain << ", discrete " << h_discrete << ", continuous "
+                   << h_continuous);
     CHECK(gain == doctest::Approx(h_discrete).epsilon(1e-6));
     CHECK(gain == doctest::Approx(h_continuous).epsilon(w * T / 4));
     if (f == fc) CHECK(gain / w == doctest::Approx(1.0 / std::sqrt(2.0)).epsilon(0.01));  // -3 dB

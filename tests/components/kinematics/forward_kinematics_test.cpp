@@ -111,8 +111,8 @@ TEST_CASE("random q: pose equals KDL; twist equals central differences of the po
       REQUIRE(kdl_fk.JntToCart(to_kdl(qs[static_cast<std::size_t>(k)]), f) >= 0);
       const Eigen::Matrix4d T = to_eigen(f);
       worst_pose = std::max(worst_pose, (p.position - T.block<3, 1>(0, 3)).norm());
-      worst_pose = std::max(worst_pose,
-                            (p.orientation.toRotationMatrix() - T.block<3, 3>(0, 0)).norm());
+      worst_pose =
+          std::max(worst_pose, (p.orientation.toRotationMatrix() - T.block<3, 3>(0, 0)).norm());
       const Pose& plus = rig.poses->seen[static_cast<std::size_t>(3 * k + 1)];
       const Pose& minus = rig.poses->seen[static_cast<std::size_t>(3 * k + 2)];
       const Eigen::Vector3d v_fd = (plus.position - minus.position) / (2 * h);
@@ -132,10 +132,9 @@ TEST_CASE("random q: pose equals KDL; twist equals central differences of the po
 }
 
 TEST_CASE("errors: unknown frame, missing file, wrong state size") {
-  check_config_error<ForwardKinematics>(Params()
-                                            .set("model", model_path("panda/panda.urdf"))
-                                            .set("frame", std::string("hand")),
-                                        "no frame 'hand'");
+  check_config_error<ForwardKinematics>(
+      Params().set("model", model_path("panda/panda.urdf")).set("frame", std::string("hand")),
+      "no frame 'hand'");
   check_config_error<ForwardKinematics>(
       Params().set("model", model_path("panda/nope.urdf")).set("frame", std::string("flange")),
       "nope.urdf");

@@ -21,10 +21,13 @@ using ganglion::components::ForwardKinematics;
 namespace {
 
 /// Three poses: a translation with a rotation about z, then one about an oblique axis.
-std::vector<double> positions() { return {0.3, 0.0, 0.5, 0.5, 0.2, 0.4, 0.4, -0.1, 0.6}; }
+std::vector<double> positions() {
+  return {0.3, 0.0, 0.5, 0.5, 0.2, 0.4, 0.4, -0.1, 0.6};
+}
 std::vector<double> orientations() {
   const Eigen::Quaterniond a(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
-  const Eigen::Quaterniond b = a * Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond b =
+      a * Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()));
   const Eigen::Quaterniond c =
       b * Eigen::Quaterniond(Eigen::AngleAxisd(-0.6, Eigen::Vector3d(1, 1, 0).normalized()));
   return {a.w(), a.x(), a.y(), a.z(), b.w(), b.x(), b.y(), b.z(), c.w(), c.x(), c.y(), c.z()};
@@ -74,7 +77,8 @@ void check_derivatives(const CartesianPathPlanner& c, double tol_v, double tol_a
     const double t = c.duration() * k / 2000.0;
     bool near = false;
     for (int s = 0; s < c.segments(); ++s) {
-      near = near || std::abs(t - c.segment_start(s)) < 2 * h || std::abs(t - c.segment_end(s)) < 2 * h;
+      near = near || std::abs(t - c.segment_start(s)) < 2 * h ||
+             std::abs(t - c.segment_end(s)) < 2 * h;
     }
     if (near) continue;
     const CartesianCommand x = at(c, t), p = at(c, t + h), m = at(c, t - h);
@@ -121,7 +125,9 @@ Params limits(Params p) {
 
 TEST_CASE("quintic: waypoints hit at their times, at rest, on the line, derivatives match") {
   Params p;
-  p.set("positions", positions()).set("orientations", orientations()).set("times", std::vector<double>{0.5, 2.0, 3.0});
+  p.set("positions", positions())
+      .set("orientations", orientations())
+      .set("times", std::vector<double>{0.5, 2.0, 3.0});
   Rig rig(p, false);
   DeterministicExecutor exec(rig.g);
   exec.start();  // plans at activation
@@ -201,7 +207,8 @@ TEST_CASE("jerk limited: limits respected, waypoints reached at rest") {
 TEST_CASE("from a measured pose: waits for it, starts there, reaches the waypoints") {
   Pose start;
   start.position = Eigen::Vector3d(0.1, -0.2, 0.7);
-  start.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(2.5, Eigen::Vector3d(0, 1, 1).normalized()));
+  start.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(2.5, Eigen::Vector3d(0, 1, 1).normalized()));
   for (const std::string profile : {"quintic", "trapezoid"}) {
     CAPTURE(profile);
     Params p;
@@ -246,14 +253,15 @@ TEST_CASE("Panda reach: from the current flange pose (kinematics.fk) to a goal")
   Graph g;
   g.add_group({.name = "g", .rate_hz = 1000});
   auto& robot = add_plain<Source<JointState>>(g, "robot", "g");
-  make<ForwardKinematics>(g, "fk", "g",
-                          Params().set("model", model_path("panda/panda.urdf")).set("frame", std::string("flange")));
-  auto& plan = make<CartesianPathPlanner>(
-      g, "plan", "g",
-      Params()
-          .set("positions", std::vector<double>{0.45, 0.2, 0.45})
-          .set("orientations", std::vector<double>{0.0, 1.0, 0.0, 0.0})
-          .set("times", std::vector<double>{2.0}));
+  make<ForwardKinematics>(
+      g, "fk", "g",
+      Params().set("model", model_path("panda/panda.urdf")).set("frame", std::string("flange")));
+  auto& plan =
+      make<CartesianPathPlanner>(g, "plan", "g",
+                                 Params()
+                                     .set("positions", std::vector<double>{0.45, 0.2, 0.45})
+                                     .set("orientations", std::vector<double>{0.0, 1.0, 0.0, 0.0})
+                                     .set("times", std::vector<double>{2.0}));
   auto& poses = add_plain<Sink<Pose>>(g, "poses", "g");
   auto& refs = add_plain<Sink<CartesianCommand>>(g, "refs", "g");
   g.connect("robot.out", "fk.state");
@@ -282,7 +290,9 @@ TEST_CASE("Panda reach: from the current flange pose (kinematics.fk) to a goal")
 
 TEST_CASE("a measured pose that arrives after the first waypoint's time is a fault") {
   Params p;
-  p.set("positions", positions()).set("orientations", orientations()).set("times", std::vector<double>{0.01, 1.0, 2.0});
+  p.set("positions", positions())
+      .set("orientations", orientations())
+      .set("times", std::vector<double>{0.01, 1.0, 2.0});
   Rig rig(p, true);
   rig.measured->fill = [](const Tick& t, Pose& out) {
     out = Pose{};
@@ -299,13 +309,16 @@ TEST_CASE("a measured pose that arrives after the first waypoint's time is a fau
 TEST_CASE("configuration errors") {
   auto base = [] {
     Params p;
-    p.set("positions", positions()).set("orientations", orientations()).set("times", std::vector<double>{0, 1, 2});
+    p.set("positions", positions())
+        .set("orientations", orientations())
+        .set("times", std::vector<double>{0, 1, 2});
     return p;
   };
   check_config_error<CartesianPathPlanner>(base().set("positions", std::vector<double>{0, 0, 0, 1}),
                                            "whole rows of 3");
-  check_config_error<CartesianPathPlanner>(base().set("orientations", std::vector<double>{1, 0, 0, 0}),
-                                           "one row of 4 (w, x, y, z) per waypoint (3 rows");
+  check_config_error<CartesianPathPlanner>(
+      base().set("orientations", std::vector<double>{1, 0, 0, 0}),
+      "one row of 4 (w, x, y, z) per waypoint (3 rows");
   check_config_error<CartesianPathPlanner>(
       base().set("orientations", std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 0.5, 0, 0, 0}),
       "row 2 must be a unit quaternion");
@@ -320,10 +333,13 @@ TEST_CASE("configuration errors") {
                                            "'max_angular_acceleration' must be > 0");
   check_config_error<CartesianPathPlanner>(Params(trap).set("times", std::vector<double>{0, 1, 2}),
                                            "'times' is for profile 'quintic'");
-  check_config_error<CartesianPathPlanner>(Params(trap).set("profile", std::string("cubic")), "'cubic'");
+  check_config_error<CartesianPathPlanner>(Params(trap).set("profile", std::string("cubic")),
+                                           "'cubic'");
   // One waypoint and no measured pose: refused at activation.
   Params one;
-  one.set("positions", std::vector<double>{0, 0, 0}).set("orientations", std::vector<double>{1, 0, 0, 0}).set("times", std::vector<double>{1});
+  one.set("positions", std::vector<double>{0, 0, 0})
+      .set("orientations", std::vector<double>{1, 0, 0, 0})
+      .set("times", std::vector<double>{1});
   Rig rig(one, false);
   DeterministicExecutor exec(rig.g);
   CHECK_THROWS_AS(exec.start(), ConfigError);

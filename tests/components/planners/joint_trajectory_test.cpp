@@ -166,7 +166,8 @@ TEST_CASE("cubic spline: hits the waypoints, C2 at via points, rest at both ends
   const auto wp = seed_004_waypoints();
   for (int k = 0; k < 4; ++k) {
     const JointCommand c = at(jt, jt.waypoint_time(k));
-    for (int j = 0; j < 3; ++j) CHECK(std::abs(c.q[j] - wp[static_cast<std::size_t>(3 * k + j)]) < 1e-10);
+    for (int j = 0; j < 3; ++j)
+      CHECK(std::abs(c.q[j] - wp[static_cast<std::size_t>(3 * k + j)]) < 1e-10);
   }
   CHECK(at(jt, 0.0).qdot.cwiseAbs().maxCoeff() < 1e-12);
   CHECK(at(jt, 5.0 - 1e-12).qdot.cwiseAbs().maxCoeff() < 1e-9);
@@ -233,9 +234,9 @@ TEST_CASE("jerk limited: closed-form duration, limits from the model, waypoints 
   Params p;
   p.set("profile", std::string("jerk_limited"))
       .set("model", model_path("panda/panda_dh.yaml"))
-      .set("waypoints", std::vector<double>{0, 0, 0, -1.5, 0, 1.5, 0.8,  //
-                                            0.5, -0.3, 0.2, -2.0, 0.3, 1.8, 0.0,  //
-                                            -0.4, 0.3, 0.0, -1.2, -0.2, 1.2, 0.8});
+      .set("waypoints", std::vector<double>{0,    0,    0,   -1.5, 0,    1.5, 0.8,  //
+                                            0.5,  -0.3, 0.2, -2.0, 0.3,  1.8, 0.0,  //
+                                            -0.4, 0.3,  0.0, -1.2, -0.2, 1.2, 0.8});
   Rig rig(p);
   const JointTrajectory& jt = *rig.jt;
   REQUIRE(jt.joints() == 7);
@@ -255,7 +256,8 @@ TEST_CASE("jerk limited: closed-form duration, limits from the model, waypoints 
     const double t = jt.duration() * k / 20000.0;
     const JointCommand pl = at(jt, t + h), mi = at(jt, t - h);
     for (int j = 0; j < 7; ++j) {
-      ok = ok && std::abs(pl.qddot[j] - mi.qddot[j]) / (2 * h) <= jmax[static_cast<std::size_t>(j)] * (1 + 1e-6);
+      ok = ok && std::abs(pl.qddot[j] - mi.qddot[j]) / (2 * h) <=
+                     jmax[static_cast<std::size_t>(j)] * (1 + 1e-6);
     }
   }
   CHECK(ok);
@@ -300,8 +302,8 @@ TEST_CASE("configuration errors") {
                                       "one arrival time per waypoint (2)");
   check_config_error<JointTrajectory>(base().set("profile", std::string("spline")), "'spline'");
   check_config_error<JointTrajectory>(base().set("joints", std::int64_t{0}), "'joints'");
-  check_config_error<JointTrajectory>(
-      base().set("profile", std::string("trapezoid")), "'times' is for");
+  check_config_error<JointTrajectory>(base().set("profile", std::string("trapezoid")),
+                                      "'times' is for");
   Params trap;
   trap.set("profile", std::string("trapezoid"))
       .set("joints", std::int64_t{2})
@@ -309,13 +311,13 @@ TEST_CASE("configuration errors") {
       .set("max_velocity", std::vector<double>{1, 0})
       .set("max_acceleration", std::vector<double>{1, 1});
   check_config_error<JointTrajectory>(trap, "'max_velocity' entry 1 must be finite and > 0");
-  check_config_error<JointTrajectory>(
-      trap.set("max_velocity", std::vector<double>{1, 1}).set("max_acceleration", std::vector<double>{}),
-      "'max_acceleration' is required");
-  check_config_error<JointTrajectory>(
-      base().set("model", model_path("panda/panda_dh.yaml")), "has 7 joints");
-  check_config_error<JointTrajectory>(
-      base().set("velocities", std::vector<double>{1, 0, 0, 0}), "first and last rows");
+  check_config_error<JointTrajectory>(trap.set("max_velocity", std::vector<double>{1, 1})
+                                          .set("max_acceleration", std::vector<double>{}),
+                                      "'max_acceleration' is required");
+  check_config_error<JointTrajectory>(base().set("model", model_path("panda/panda_dh.yaml")),
+                                      "has 7 joints");
+  check_config_error<JointTrajectory>(base().set("velocities", std::vector<double>{1, 0, 0, 0}),
+                                      "first and last rows");
 }
 
 TEST_CASE("no allocation in active ticks, every profile") {
@@ -327,7 +329,8 @@ TEST_CASE("no allocation in active ticks, every profile") {
     if (profile == "quintic" || profile == "cubic_spline") {
       p.set("times", std::vector<double>{0, 0.4, 0.9});
     } else {
-      p.set("max_velocity", std::vector<double>{2, 2}).set("max_acceleration", std::vector<double>{5, 5});
+      p.set("max_velocity", std::vector<double>{2, 2})
+          .set("max_acceleration", std::vector<double>{5, 5});
       if (profile == "jerk_limited") p.set("max_jerk", std::vector<double>{50, 50});
     }
     Rig rig(p);

@@ -54,10 +54,10 @@ TEST_CASE("quantisation rounds to the nearest multiple of the resolution, exactl
     double k0, k1;
   };
   std::vector<Case> cases = {
-      {state({0.123, 0.74, 0.3333}), 12, 1},   // 12.3 -> 12, 1.48 -> 1
-      {state({0.126, 0.75, -7.25}), 13, 2},    // 12.6 -> 13, 1.5 -> 2 (half away from zero)
-      {state({-0.126, -0.75, 1e-3}), -13, -2}, // symmetric
-      {state({-0.004, 0.2499, 2.0}), 0, 0},    // -0.4 -> -0 (== 0), 0.4998 -> 0
+      {state({0.123, 0.74, 0.3333}), 12, 1},    // 12.3 -> 12, 1.48 -> 1
+      {state({0.126, 0.75, -7.25}), 13, 2},     // 12.6 -> 13, 1.5 -> 2 (half away from zero)
+      {state({-0.126, -0.75, 1e-3}), -13, -2},  // symmetric
+      {state({-0.004, 0.2499, 2.0}), 0, 0},     // -0.4 -> -0 (== 0), 0.4998 -> 0
   };
   std::size_t tick = 0;
   rig.src->fill = [&](const Tick&, JointState& s) {
