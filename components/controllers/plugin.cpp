@@ -1,6 +1,12 @@
 // The ganglion_controllers plugin: the standard controllers components.
 #include "runtime/plugin.hpp"
+#include "controllers/computed_torque.hpp"
+#include "controllers/feedforward_pd.hpp"
+#include "controllers/opspace_inverse_dynamics.hpp"
+#include "controllers/opspace_pd_gravity.hpp"
 #include "controllers/pd.hpp"
+#include "controllers/pd_gravity.hpp"
+#include "controllers/pid.hpp"
 
 namespace {
 
@@ -9,7 +15,11 @@ ganglion::PluginDescriptor describe() {
   return {"ganglion_controllers",
           GANGLION_PLUGIN_VERSION,
           ganglion::kRuntimeAbiVersion,
-          {ganglion::component_type<Pd>()}};
+          {ganglion::component_type<Pd>(), ganglion::component_type<Pid>(),
+           ganglion::component_type<PdGravity>(), ganglion::component_type<ComputedTorque>(),
+           ganglion::component_type<FeedforwardPd>(),
+           ganglion::component_type<OpspacePdGravity>(),
+           ganglion::component_type<OpspaceInverseDynamics>()}};
 }
 
 }  // namespace

@@ -1,0 +1,17 @@
+// The ganglion_actuators plugin: the standard actuator components.
+#include "actuators/limits.hpp"
+#include "runtime/plugin.hpp"
+
+namespace {
+
+ganglion::PluginDescriptor describe() {
+  using namespace ganglion::components;
+  return {"ganglion_actuators",
+          GANGLION_PLUGIN_VERSION,
+          ganglion::kRuntimeAbiVersion,
+          {ganglion::component_type<Limits>()}};
+}
+
+}  // namespace
+
+GANGLION_PLUGIN(describe)

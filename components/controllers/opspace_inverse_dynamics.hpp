@@ -1,0 +1,96 @@
+#pragma once
+/// @file opspace_inverse_dynamics.hpp
+/// controllers.opspace_inverse_dynamics: operational-space inverse dynamics
+/// with a dynamically consistent null-space posture task (seed 000 "task-space
+/// inverse dynamics" and "redundancy resolution"; Khatib 1995; seed 004 sec. 6.5).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "controllers/task_inputs.hpp"
+#include "robotics/dynamics/operational_space.hpp"
+#include "robotics/model/data.hpp"
+#include "robotics/model/model.hpp"
+#include "robotics/types/joint_command.hpp"
+#include "robotics/types/joint_state.hpp"
+#include "robotics/types/spatial.hpp"
+#include "runtime/component.hpp"
+
+namespace ganglion::components {
+
+/// For the frame `frame` (task "pose": 6 rows linear; angular, or
+/// "position": 3 rows), with the operational-space quantities of
+/// operational_space.hpp at (q, qdot) (Lambda, eta = Lambda (J M^-1 h -
+/// Jdot qdot), Jbar = M^-1 J^T Lambda, P = I - J^T Jbar^T, h = C qdot + g):
+///
+///     a*    = a_d + Kd (v_d - v) + Kp e                 task acceleration, v = J qdot
+///     F     = Lambda a* + eta                            = Lambda (a* - Jdot qdot) + Jbar^T h
+///     qdd_0 = Kp_n (q_posture - q) - Kd_n qdot           posture acceleration
+///     tau_0 = M qdd_0 + h                                joint-space inverse dynamics
+///     tau   = J^T F + P tau_0 (+ tau_f(qdot))
+///
+/// e is the pose error of pose_error() (position; log(R_d R^T)). On a plant
+/// equal to the model, J qddot + Jdot qdot = a* exactly (J M^-1 P = 0), so
+/// the task error obeys e'' + Kd e' + Kp e = 0 per axis: the gains are
+/// accelerations per unit error (1/s^2, 1/s).
+///
+/// Why tau_0 = M qdd_0 + h (seed 000's posture task) and not M qdd_0 alone:
+/// J^T F compensates only the task-space part J^T Jbar^T h of h, and
+/// P h = h - J^T Jbar^T h is the rest, so J^T F + P tau_0 = J^T Lambda (a* -
+/// Jdot qdot) + h + P M qdd_0 cancels gravity and Coriolis in the null space
+/// too; without it the self-motion would sag under gravity. P tau_0 never
+/// disturbs the task. `friction` adds the model's joint friction at qdot.
+///
+/// Near a singularity (or for a 6-D task on an arm with fewer than 6
+/// joints, which is always singular: use task "position" on the RRP robot)
+/// Lambda is damped (operational_space.hpp); the component counts the ticks
+/// with damping (damped_ticks()) and logs a warning each time damping sets in.
+/// Until a reference arrives, holds the pose of the first tick. A state of
+/// the wrong size or not finite, or a bad reference, is a fault.
+class OpspaceInverseDynamics final : public Component {
+ public:
+  static constexpr const char* kType = "controllers.opspace_inverse_dynamics";
+  static constexpr const char* kDoc =
+      "operational-space inverse dynamics, tau = J^T (Lambda a* + eta) + P (M qdd_posture + h)";
+  static std::vector<ParamSpec> param_specs();
+
+  Input<JointState> state{this, "state", "measured joint state (n = model joints)"};
+  Input<CartesianCommand> reference{this,
+                                    "reference",
+                                    "desired pose, twist and acceleration of the frame, base frame",
+                                    {.required = false}};
+  Output<JointEffort> effort{this, "effort", "commanded joint efforts (n), N*m or N"};
+
+  /// Ticks in which Lambda was damped since activation.
+  std::uint64_t damped_ticks() const { return damped_ticks_; }
+  /// The damping added to J M^-1 J^T at the last tick (0: exact).
+  double last_damping() const { return os_.damping; }
+
+ protected:
+  void on_configure(const Params& params) override;
+  void on_activate() override;
+  UpdateStatus update(const Tick& tick) noexcept override;
+
+ private:
+  Model model_;
+  std::unique_ptr<Data> data_;  // sized at configure
+  OperationalSpace os_;
+  int frame_ = -1;
+  TaskSpace task_ = TaskSpace::kPose;
+  TaskVector kp_;            // (m), 1/s^2
+  TaskVector kd_;            // (m), 1/s
+  JointVector posture_;      // q_posture (n), rad or m
+  double posture_kp_ = 0.0;  // 1/s^2
+  double posture_kd_ = 0.0;  // 1/s
+  bool friction_ = true;
+  TaskVector a_;             // a* (m)
+  TaskVector force_;         // F (m), N; N*m
+  JointVector h_;            // C qdot + g (n)
+  JointVector tau0_;         // (n)
+  std::uint64_t damped_ticks_ = 0;
+  bool damped_ = false;
+  TaskSetpoint setpoint_;
+};
+
+}  // namespace ganglion::components

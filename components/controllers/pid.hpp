@@ -1,0 +1,61 @@
+#pragma once
+/// @file pid.hpp
+/// controllers.pid: joint-space PID with integrator clamping (seed 002,
+/// "Note on PID control").
+
+#include <vector>
+
+#include "controllers/joint_inputs.hpp"
+#include "robotics/types/joint_command.hpp"
+#include "robotics/types/joint_state.hpp"
+#include "runtime/component.hpp"
+
+namespace ganglion::components {
+
+/// Per joint i, at tick k with period dt and error e = q_ref - q:
+///
+///     z_k   = z_{k-1} + ki e_k dt            (the integral term, N*m or N)
+///     u_k   = kp e_k + kd (qdot_ref - qdot) + z_k + tau_ff
+///     tau_k = clamp(u_k, -effort_limit, effort_limit)
+///
+/// Anti-windup by conditional integration (clamping): the step ki e_k dt is
+/// not taken when it would push u_k further beyond the limit on the side
+/// where it is already saturated (u_k > limit and e_k > 0, or u_k < -limit
+/// and e_k < 0); z itself is also kept within [-effort_limit, effort_limit].
+/// So the integrator never grows while the output is saturated, and it
+/// unwinds as soon as the error changes sign. The integral is kept in effort
+/// units, so a change of ki does not make the output jump. On activation z = 0.
+///
+/// Until a reference arrives, holds the first measured position. A state or
+/// reference of the wrong size, or a non-finite one, is a fault.
+class Pid final : public Component {
+ public:
+  static constexpr const char* kType = "controllers.pid";
+  static constexpr const char* kDoc =
+      "joint PID with integrator clamping: tau = clamp(kp e + kd edot + ki int e + tau_ff)";
+  static std::vector<ParamSpec> param_specs();
+
+  Input<JointState> state{this, "state", "measured joint state (n)"};
+  Input<JointCommand> reference{
+      this, "reference", "desired q, qdot and feed-forward effort (n)", {.required = false}};
+  Output<JointEffort> effort{this, "effort",
+                             "commanded joint efforts (n), N*m or N, within effort_limit"};
+
+  /// The integral term z (n), N*m or N (for tests and monitors).
+  const JointVector& integral() const { return z_; }
+
+ protected:
+  void on_configure(const Params& params) override;
+  void on_activate() override;
+  UpdateStatus update(const Tick& tick) noexcept override;
+
+ private:
+  JointVector kp_;     // proportional gains (n), N*m/rad or N/m
+  JointVector ki_;     // integral gains (n), N*m/(rad*s) or N/(m*s)
+  JointVector kd_;     // derivative gains (n), N*m*s/rad or N*s/m
+  JointVector limit_;  // effort limits (n), N*m or N (may be +inf)
+  JointVector z_;      // integral term (n), N*m or N
+  JointSetpoint setpoint_;
+};
+
+}  // namespace ganglion::components

@@ -1,0 +1,94 @@
+#include "controllers/task_inputs.hpp"
+
+#include <cmath>
+
+#include "controllers/joint_inputs.hpp"
+#include "robotics/math/orientation.hpp"
+#include "runtime/errors.hpp"
+
+namespace ganglion::components {
+
+ParamSpec frame_param_spec() {
+  return {"frame", ParamType::string, std::nullopt, -kInf, kInf, "",
+          "controlled frame of the model (e.g. the Panda's 'flange')"};
+}
+
+ParamSpec task_param_spec() {
+  return {"task", ParamType::string, std::string("pose"), -kInf, kInf, "",
+          "'pose': position and orientation (6 rows), 'position': position only (3 rows)"};
+}
+
+int frame_param(const Params& params, const Model& model) {
+  const std::string& name = params.string("frame");
+  const int id = model.find_frame(name);
+  if (id < 0) {
+    std::string names;
+    for (const Frame& f : model.frames) names += (names.empty() ? "" : ", ") + f.name;
+    throw ConfigError("parameter 'frame': the model '" + model.name + "' has no frame '" + name +
+                      "' (its frames: " + names + ")");
+  }
+  return id;
+}
+
+TaskSpace task_param(const Params& params) {
+  const std::string& task = params.string("task");
+  if (task == "pose") return TaskSpace::kPose;
+  if (task == "position") return TaskSpace::kPosition;
+  throw ConfigError("parameter 'task' must be 'pose' or 'position', found '" + task + "'");
+}
+
+TaskVector task_gains(const Params& params, const std::string& name, TaskSpace task) {
+  const auto values = params.reals(name);
+  const int m = task_rows(task);
+  if (static_cast<int>(values.size()) != m) {
+    throw ConfigError("parameter '" + name + "' has " + std::to_string(values.size()) +
+                      " entries, the " + params.string("task") + " task has " +
+                      std::to_string(m) + (m == 6 ? " (x y z rx ry rz)" : " (x y z)"));
+  }
+  TaskVector v(m);
+  for (int i = 0; i < m; ++i) v[i] = values[static_cast<std::size_t>(i)];
+  return v;
+}
+
+Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Vector3d& p_desired,
+                                       const Eigen::Matrix3d& R_desired,
+                                       const Eigen::Isometry3d& pose) {
+  Eigen::Matrix<double, 6, 1> e;
+  e.head<3>() = p_desired - pose.translation();
+  e.tail<3>() = orientation_error(R_desired, pose.linear());
+  return e;
+}
+
+bool TaskSetpoint::read(Component& owner, const Input<CartesianCommand>& reference,
+                        const Eigen::Isometry3d& measured) noexcept {
+  if (!reference.has_value()) {
+    if (!holding_) {
+      position_ = measured.translation();
+      rotation_ = measured.linear();
+      velocity_.setZero();
+      acceleration_.setZero();
+      holding_ = true;
+    }
+    return true;
+  }
+  const CartesianCommand& r = reference.value();
+  const double norm = r.pose.orientation.norm();
+  if (!r.pose.position.allFinite() || !r.pose.orientation.coeffs().allFinite() ||
+      !r.twist.linear.allFinite() || !r.twist.angular.allFinite() ||
+      !r.linear_accel.allFinite() || !r.angular_accel.allFinite()) {
+    owner.fault("reference is not finite");
+    return false;
+  }
+  if (!(norm >= 0.5 && norm <= 1.5)) {
+    owner.fault("reference orientation is not a unit quaternion");
+    return false;
+  }
+  position_ = r.pose.position;
+  rotation_ = r.pose.orientation.normalized().toRotationMatrix();
+  velocity_ << r.twist.linear, r.twist.angular;
+  acceleration_ << r.linear_accel, r.angular_accel;
+  holding_ = false;
+  return true;
+}
+
+}  // namespace ganglion::components

@@ -1,0 +1,73 @@
+#pragma once
+/// @file task_inputs.hpp
+/// What the operational-space controllers share: the `frame` and `task`
+/// parameters, the task-space gains, the pose error and the task set-point
+/// (the CartesianCommand reference, or the pose measured at the first tick
+/// held until a reference arrives).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+#include "robotics/dynamics/operational_space.hpp"
+#include "robotics/model/model.hpp"
+#include "robotics/types/spatial.hpp"
+#include "runtime/component.hpp"
+
+namespace ganglion::components {
+
+/// Spec of the `frame` parameter.
+ParamSpec frame_param_spec();
+/// Spec of the `task` parameter ("pose": 6 rows, "position": 3 rows).
+ParamSpec task_param_spec();
+
+/// The frame index of the `frame` parameter; throws ConfigError listing
+/// the model's frames if there is none of that name.
+int frame_param(const Params& params, const Model& model);
+/// The `task` parameter; throws ConfigError unless "pose" or "position".
+TaskSpace task_param(const Params& params);
+/// Rows of a task: 6 for kPose, 3 for kPosition.
+inline int task_rows(TaskSpace task) { return task == TaskSpace::kPose ? 6 : 3; }
+
+/// A task-space gain vector `name` with task_rows(task) entries (x y z, then
+/// rx ry rz for the pose task). Throws ConfigError otherwise.
+TaskVector task_gains(const Params& params, const std::string& name, TaskSpace task);
+
+/// Pose error (6), (m; rad), rows (linear; angular) like the geometric
+/// Jacobian: e = (p_d - p ; log(R_d R^T)), the orientation part the rotation
+/// vector that turns R into R_d, in base axes (orientation_error in
+/// math/orientation.hpp, the SO(3) log map, exact up to pi). Its rate is
+/// omega_d - omega for small errors, the Jacobian's angular rows.
+Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Vector3d& p_desired,
+                                       const Eigen::Matrix3d& R_desired,
+                                       const Eigen::Isometry3d& pose);
+
+/// The task set-point of one tick. Real-time safe.
+class TaskSetpoint {
+ public:
+  /// Forgets the held pose (on activate).
+  void reset() { holding_ = false; }
+
+  /// Reads `reference`, or holds `measured` (the frame's pose this tick)
+  /// until one arrives. Returns false after owner.fault() if the reference
+  /// is not finite or its quaternion is far from unit norm (|q| outside
+  /// [0.5, 1.5]); a nearly unit quaternion is normalised.
+  bool read(Component& owner, const Input<CartesianCommand>& reference,
+            const Eigen::Isometry3d& measured) noexcept;
+
+  const Eigen::Vector3d& position() const { return position_; }  ///< p_d (3), m, base
+  const Eigen::Matrix3d& rotation() const { return rotation_; }  ///< R_d, base
+  /// Desired twist (6), (m/s; rad/s), and acceleration (6), (m/s^2; rad/s^2), base axes.
+  const Eigen::Matrix<double, 6, 1>& velocity() const { return velocity_; }
+  const Eigen::Matrix<double, 6, 1>& acceleration() const { return acceleration_; }
+  bool holding() const { return holding_; }
+
+ private:
+  Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix<double, 6, 1> velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> acceleration_ = Eigen::Matrix<double, 6, 1>::Zero();
+  bool holding_ = false;
+};
+
+}  // namespace ganglion::components
