@@ -1,0 +1,155 @@
+// controllers.pid: the closed form of a step with a held state, integrator
+// clamping at the effort limit (the integral does not grow while saturated and
+// unwinds at once), holding the first position, faults on bad input.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "component_rig.hpp"
+#include "controllers/pid.hpp"
+
+using namespace ganglion;
+using ganglion::components::Pid;
+
+namespace {
+
+JointState state_at(std::initializer_list<double> q) {
+  JointState s(static_cast<int>(q.size()));
+  int i = 0;
+  for (double v : q) s.q[i++] = v;
+  return s;
+}
+
+JointCommand reference_at(std::initializer_list<double> q) {
+  JointCommand r(static_cast<int>(q.size()));
+  int i = 0;
+  for (double v : q) r.q[i++] = v;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("pid: a step with the state held follows tau_k = kp e + ki e k dt") {
+  Params p;
+  p.set("kp", std::vector<double>{2.0, 3.0});
+  p.set("ki", std::vector<double>{10.0, 20.0});
+  p.set("kd", std::vector<double>{1.0, 0.5});
+  test::Rig<Pid> rig(p);
+  auto state = rig.feed<JointState>("state");
+  auto ref = rig.feed<JointCommand>("reference");
+  rig.start();
+  JointState s = state_at({0.1, -0.2});
+  s.qdot << 0.3, -0.1;
+  const JointCommand r = reference_at({0.6, 0.3});
+  const double dt = 1e-3;
+  for (int k = 1; k <= 200; ++k) {
+    rig.push(*state, s);
+    rig.push(*ref, r);
+    REQUIRE_FALSE(rig.tick().faulted);
+    const JointVector& tau = rig.component().effort.sample().value.tau;
+    // e = (0.5, 0.5), edot = -qdot.
+    CHECK(tau[0] == doctest::Approx(2.0 * 0.5 + 1.0 * -0.3 + 10.0 * 0.5 * k * dt).epsilon(1e-12));
+    CHECK(tau[1] == doctest::Approx(3.0 * 0.5 + 0.5 * 0.1 + 20.0 * 0.5 * k * dt).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("pid: the integrator stops at the effort limit and unwinds at once") {
+  Params p;
+  p.set("kp", std::vector<double>{1.0});
+  p.set("ki", std::vector<double>{100.0});
+  p.set("kd", std::vector<double>{0.0});
+  p.set("effort_limit", std::vector<double>{5.0});
+  test::Rig<Pid> rig(p);
+  auto state = rig.feed<JointState>("state");
+  auto ref = rig.feed<JointCommand>("reference");
+  rig.start();
+  const JointState s = state_at({0.0});
+  // e = 1: u_k = 1 + 0.1 k reaches the limit 5 at k = 40; from k = 41 on the
+  // step would wind up, so z stays at 100 * 1 * 40 * 1e-3 = 4 and tau = 5.
+  for (int k = 1; k <= 1040; ++k) {
+    rig.push(*state, s);
+    rig.push(*ref, reference_at({1.0}));
+    REQUIRE_FALSE(rig.tick().faulted);
+    const double tau = rig.component().effort.sample().value.tau[0];
+    if (k <= 40) {
+      CHECK(tau == doctest::Approx(1.0 + 0.1 * k).epsilon(1e-12));
+    } else {
+      CHECK(tau == 5.0);
+      CHECK(rig.component().integral()[0] == doctest::Approx(4.0).epsilon(1e-12));
+    }
+  }
+  // e = -0.5: z = 4 - 0.05 = 3.95, tau = -0.5 + 3.95 = 3.45 on the first tick
+  // (without anti-windup z would be 104 and tau would stay at 5 for ~2 s).
+  rig.push(*state, s);
+  rig.push(*ref, reference_at({-0.5}));
+  REQUIRE_FALSE(rig.tick().faulted);
+  CHECK(rig.component().effort.sample().value.tau[0] == doctest::Approx(3.45).epsilon(1e-12));
+  // The negative limit clamps the other way.
+  for (int k = 0; k < 5000; ++k) {
+    rig.push(*state, s);
+    rig.push(*ref, reference_at({-0.5}));
+    rig.tick();
+  }
+  // z stops within one step (0.05) of -4.5, where -0.5 + z meets -5.
+  CHECK(rig.component().effort.sample().value.tau[0] == doctest::Approx(-5.0).epsilon(0.011));
+  CHECK(rig.component().effort.sample().value.tau[0] >= -5.0);
+  CHECK(rig.component().integral()[0] >= -4.5 - 1e-9);
+  CHECK(rig.component().integral()[0] <= -4.45 + 1e-9);
+}
+
+TEST_CASE("pid: holds the first measured position until a reference arrives") {
+  Params p;
+  p.set("kp", std::vector<double>{4.0});
+  p.set("ki", std::vector<double>{0.0});
+  p.set("kd", std::vector<double>{2.0});
+  test::Rig<Pid> rig(p);
+  auto state = rig.feed<JointState>("state");
+  rig.start();
+  rig.push(*state, state_at({0.3}));
+  rig.tick();
+  CHECK(rig.component().effort.sample().value.tau[0] == 0.0);
+  JointState s = state_at({0.5});
+  s.qdot[0] = 0.1;
+  rig.push(*state, s);
+  rig.tick();
+  CHECK(rig.component().effort.sample().value.tau[0] ==
+        doctest::Approx(4.0 * (0.3 - 0.5) - 2.0 * 0.1));
+}
+
+TEST_CASE("pid: a non-finite state or a wrongly sized reference is a fault") {
+  Params p;
+  p.set("kp", std::vector<double>{1.0, 1.0});
+  p.set("ki", std::vector<double>{1.0, 1.0});
+  p.set("kd", std::vector<double>{1.0, 1.0});
+  {
+    test::Rig<Pid> rig(p);
+    auto state = rig.feed<JointState>("state");
+    rig.start();
+    rig.push(*state, state_at({0.0, std::numeric_limits<double>::quiet_NaN()}));
+    const RunStatus st = rig.tick();
+    CHECK(st.faulted);
+    CHECK(st.fault == "c: state is not finite");
+  }
+  {
+    test::Rig<Pid> rig(p);
+    auto state = rig.feed<JointState>("state");
+    auto ref = rig.feed<JointCommand>("reference");
+    rig.start();
+    rig.push(*state, state_at({0.0, 0.0}));
+    rig.push(*ref, reference_at({1.0}));
+    const RunStatus st = rig.tick();
+    CHECK(st.faulted);
+    CHECK(st.fault == "c: reference has the wrong number of joints");
+  }
+}
+
+TEST_CASE("pid: an effort_limit of the wrong length is a configuration error") {
+  Params p;
+  p.set("kp", std::vector<double>{1.0, 1.0});
+  p.set("ki", std::vector<double>{1.0, 1.0});
+  p.set("kd", std::vector<double>{1.0, 1.0});
+  p.set("effort_limit", std::vector<double>{1.0, 1.0, 1.0});
+  CHECK_THROWS_WITH_AS(test::Rig<Pid>{p}, doctest::Contains("'effort_limit' has 3 entries"),
+                       ConfigError);
+}
