@@ -8,7 +8,10 @@
 #include "component_rig.hpp"
 #include "controller_test_util.hpp"
 #include "controllers/opspace_inverse_dynamics.hpp"
+#include <Eigen/LU>
+
 #include "robotics/dynamics/aba.hpp"
+#include "robotics/dynamics/crba.hpp"
 #include "robotics/kinematics/forward_kinematics.hpp"
 #include "robotics/kinematics/jacobian.hpp"
 #include "robotics/kinematics/jacobian_derivative.hpp"
@@ -137,11 +140,55 @@ TEST_CASE("opspace_inverse_dynamics: the null-space posture torque makes no task
     const JointVector tau_a = run(a, s, r).tau;
     const JointVector tau_b = run(b, s, r).tau;
     CHECK((tau_b - tau_a).norm() > 1e-2);
-    const JointVector da = aba(m, d, s.q, s.qdot, tau_b) - aba(m, d, s.q, s.qdot, tau_a);
+    const JointVector qddot_b = aba(m, d, s.q, s.qdot, tau_b);  // (aba returns data.qddot)
+    const JointVector da = qddot_b - aba(m, d, s.q, s.qdot, tau_a);
     const Jacobian J = compute_frame_jacobian(m, d, s.q, f);
     const Vector6 dx = J * da;
     CHECK(da.norm() > 1e-2);  // the joints do accelerate differently ...
     CHECK(dx.cwiseAbs().maxCoeff() < 1e-9 * (1.0 + da.cwiseAbs().maxCoeff()));  // ... the hand not
+  }
+}
+
+TEST_CASE("opspace_inverse_dynamics: joint accelerations are Jbar (a* - Jdot qdot) + (I - Jbar J) qdd_0") {
+  // From tau = J^T F + P (M qdd_0 + h) and M qddot + h = tau:
+  //   qddot = Jbar (a* - Jdot qdot) + M^-1 P M qdd_0,  M^-1 P M = I - Jbar J,
+  // so the posture acceleration qdd_0 = Kp_n (q_p - q) - Kd_n qdot acts in the
+  // null space undisturbed by gravity and Coriolis (the h in tau_0). Jbar here
+  // from CRBA and a dense inverse, not from operational_space.
+  const Setup su{"panda/panda.urdf", "flange", "pose", 6};
+  const Model m = test::load_model(su.file);
+  Data d(m);
+  auto gen = test::rng(525);
+  const int f = m.frame_id(su.frame);
+  const std::vector<double> kp(6, 150.0), kd(6, 25.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    JointState s(7);
+    s.q = test::random_q(m, gen, 0.1);
+    s.qdot = test::random_vector(7, gen, 1.0);
+    Vector6 e;
+    const CartesianCommand r = random_reference(forward_kinematics(m, d, s.q)[f], gen, e);
+    const JointVector posture = test::random_q(m, gen, 0.1);
+    Params p = params_for(su, kp, kd);
+    p.set("posture", test::to_param(posture));
+    p.set("posture_kp", 40.0);
+    p.set("posture_kd", 12.0);
+    const JointVector tau = run(p, s, r).tau;
+
+    const Eigen::MatrixXd M = crba(m, d, s.q);
+    const Eigen::MatrixXd Minv = M.inverse();
+    const Eigen::MatrixXd J = compute_frame_jacobian(m, d, s.q, f);
+    const Eigen::MatrixXd Jbar = Minv * J.transpose() * (J * Minv * J.transpose()).inverse();
+    const Vector6 jdot_qdot = frame_jdot_qdot(m, d, s.q, s.qdot, f);
+    Vector6 v_d, a_d;
+    v_d << r.twist.linear, r.twist.angular;
+    a_d << r.linear_accel, r.angular_accel;
+    const Vector6 a_star = a_d + 25.0 * (v_d - J * s.qdot) + 150.0 * e;
+    const Eigen::VectorXd qdd0 = 40.0 * (posture - s.q) - 12.0 * s.qdot;
+    const Eigen::VectorXd expected =
+        Jbar * (a_star - jdot_qdot) +
+        (Eigen::MatrixXd::Identity(7, 7) - Jbar * J) * qdd0;
+    const JointVector qddot = aba(m, d, s.q, s.qdot, tau);
+    CHECK(test::max_abs_diff(qddot, expected) < 1e-8 * (1.0 + expected.cwiseAbs().maxCoeff()));
   }
 }
 

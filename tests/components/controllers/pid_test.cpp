@@ -59,14 +59,14 @@ TEST_CASE("pid: the integrator stops at the effort limit and unwinds at once") {
   p.set("kp", std::vector<double>{1.0});
   p.set("ki", std::vector<double>{100.0});
   p.set("kd", std::vector<double>{0.0});
-  p.set("effort_limit", std::vector<double>{5.0});
+  p.set("effort_limit", std::vector<double>{5.05});
   test::Rig<Pid> rig(p);
   auto state = rig.feed<JointState>("state");
   auto ref = rig.feed<JointCommand>("reference");
   rig.start();
   const JointState s = state_at({0.0});
-  // e = 1: u_k = 1 + 0.1 k reaches the limit 5 at k = 40; from k = 41 on the
-  // step would wind up, so z stays at 100 * 1 * 40 * 1e-3 = 4 and tau = 5.
+  // e = 1: u_k = 1 + 0.1 k passes the limit 5.05 at k = 41, where the step
+  // would wind up; so z stays at 100 * 1 * 40 * 1e-3 = 4 and tau = 5.
   for (int k = 1; k <= 1040; ++k) {
     rig.push(*state, s);
     rig.push(*ref, reference_at({1.0}));
@@ -75,27 +75,25 @@ TEST_CASE("pid: the integrator stops at the effort limit and unwinds at once") {
     if (k <= 40) {
       CHECK(tau == doctest::Approx(1.0 + 0.1 * k).epsilon(1e-12));
     } else {
-      CHECK(tau == 5.0);
+      CHECK(tau == doctest::Approx(5.0).epsilon(1e-12));
       CHECK(rig.component().integral()[0] == doctest::Approx(4.0).epsilon(1e-12));
     }
   }
-  // e = -0.5: z = 4 - 0.05 = 3.95, tau = -0.5 + 3.95 = 3.45 on the first tick
-  // (without anti-windup z would be 104 and tau would stay at 5 for ~2 s).
+  // e = -0.4: z = 4 - 0.04 = 3.96, tau = -0.4 + 3.96 = 3.56 on the first tick
+  // (without anti-windup z would be 104 and tau would stay at the limit for ~2.5 s).
   rig.push(*state, s);
-  rig.push(*ref, reference_at({-0.5}));
+  rig.push(*ref, reference_at({-0.4}));
   REQUIRE_FALSE(rig.tick().faulted);
-  CHECK(rig.component().effort.sample().value.tau[0] == doctest::Approx(3.45).epsilon(1e-12));
-  // The negative limit clamps the other way.
-  for (int k = 0; k < 5000; ++k) {
+  CHECK(rig.component().effort.sample().value.tau[0] == doctest::Approx(3.56).epsilon(1e-12));
+  // The negative side: z_k = 4 - 0.04 k; the step from k = 216 (z = -4.64,
+  // u = -5.04) to u = -5.08 < -5.05 winds up, so z stays at -4.64.
+  for (int k = 2; k <= 5000; ++k) {
     rig.push(*state, s);
-    rig.push(*ref, reference_at({-0.5}));
+    rig.push(*ref, reference_at({-0.4}));
     rig.tick();
   }
-  // z stops within one step (0.05) of -4.5, where -0.5 + z meets -5.
-  CHECK(rig.component().effort.sample().value.tau[0] == doctest::Approx(-5.0).epsilon(0.011));
-  CHECK(rig.component().effort.sample().value.tau[0] >= -5.0);
-  CHECK(rig.component().integral()[0] >= -4.5 - 1e-9);
-  CHECK(rig.component().integral()[0] <= -4.45 + 1e-9);
+  CHECK(rig.component().integral()[0] == doctest::Approx(-4.64).epsilon(1e-9));
+  CHECK(rig.component().effort.sample().value.tau[0] == doctest::Approx(-5.04).epsilon(1e-9));
 }
 
 TEST_CASE("pid: holds the first measured position until a reference arrives") {
