@@ -35,8 +35,8 @@ std::vector<ParamSpec> Limits::param_specs() {
        "effort limit per joint (n entries; with a model the smaller limit applies)"},
       {"hold_kp", ParamType::real_vector, std::vector<double>{0.0}, 0.0, 1e9, "N*m/rad or N/m",
        "hold stiffness towards the trip position (1 entry for all joints, or n)"},
-      {"hold_kd", ParamType::real_vector, std::vector<double>{5.0}, 0.0, 1e9,
-       "N*m*s/rad or N*s/m", "hold damping (1 entry for all joints, or n)"},
+      {"hold_kd", ParamType::real_vector, std::vector<double>{5.0}, 0.0, 1e9, "N*m*s/rad or N*s/m",
+       "hold damping (1 entry for all joints, or n)"},
       {"command_timeout", ParamType::real, 0.05, 0.0, 1e6, "s",
        "trip when the command is older than this (0: never)"},
   };
@@ -61,8 +61,8 @@ void Limits::on_configure(const Params& params) {
   }
   n_ = model_ != nullptr ? model_->nq() : static_cast<int>(given.size());
   if (n_ > kMaxJoints) {
-    throw ConfigError("parameter 'effort_limit' has " + std::to_string(n_) +
-                      " entries, at most " + std::to_string(kMaxJoints) + " joints");
+    throw ConfigError("parameter 'effort_limit' has " + std::to_string(n_) + " entries, at most " +
+                      std::to_string(kMaxJoints) + " joints");
   }
   if (!given.empty() && static_cast<int>(given.size()) != n_) {
     throw ConfigError("parameter 'effort_limit' has " + std::to_string(given.size()) +
@@ -139,8 +139,8 @@ UpdateStatus Limits::update(const Tick&) noexcept {
 
   if (tripped_ || !command.has_value()) {
     write_hold(s);
-    status.write(static_cast<std::int64_t>(tripped_ ? ActuatorStatus::kTripped
-                                                    : ActuatorStatus::kWaiting));
+    status.write(
+        static_cast<std::int64_t>(tripped_ ? ActuatorStatus::kTripped : ActuatorStatus::kWaiting));
     return UpdateStatus::ok;
   }
 
@@ -151,8 +151,8 @@ UpdateStatus Limits::update(const Tick&) noexcept {
   const bool clamped = out.tau != c.tau;
   if (clamped) ++clamped_ticks_;
   effort.commit();
-  status.write(static_cast<std::int64_t>(clamped ? ActuatorStatus::kClamped
-                                                 : ActuatorStatus::kPassing));
+  status.write(
+      static_cast<std::int64_t>(clamped ? ActuatorStatus::kClamped : ActuatorStatus::kPassing));
   return UpdateStatus::ok;
 }
 

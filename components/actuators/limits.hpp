@@ -17,10 +17,10 @@ namespace ganglion::components {
 
 /// What actuators.limits is doing, published on its `status` output.
 enum class ActuatorStatus : std::int64_t {
-  kPassing = 0,   ///< the command is passed through, within the limits
-  kClamped = 1,   ///< the command is passed through, at least one joint clamped this tick
-  kWaiting = 2,   ///< no command yet: publishing the hold effort (not tripped)
-  kTripped = 3,   ///< tripped: publishing the hold effort until re-activated
+  kPassing = 0,  ///< the command is passed through, within the limits
+  kClamped = 1,  ///< the command is passed through, at least one joint clamped this tick
+  kWaiting = 2,  ///< no command yet: publishing the hold effort (not tripped)
+  kTripped = 3,  ///< tripped: publishing the hold effort until re-activated
 };
 
 /// Passes the `command` effort through, clamping each joint to
@@ -56,11 +56,9 @@ class Limits final : public Component {
       "effort limits and NaN/Inf/stale-command guard with a safe hold (g(q) + PD at q_trip)";
   static std::vector<ParamSpec> param_specs();
 
-  Input<JointEffort> command{this, "command", "requested joint efforts (n), N*m or N",
-                             {.required = false}};
-  Input<JointState> state{this, "state",
-                          "measured joint state (n), for the hold (optional)",
-                          {.required = false}};
+  Input<JointEffort> command{this, "command", "requested joint efforts (n), N*m or N"};
+  Input<JointState> state{
+      this, "state", "measured joint state (n), for the hold (optional)", {.required = false}};
   Output<JointEffort> effort{this, "effort",
                              "joint efforts to apply (n), N*m or N, within the limits"};
   Output<std::int64_t> status{this, "status",
@@ -88,10 +86,10 @@ class Limits final : public Component {
   std::unique_ptr<Model> model_;  // null without a `model` param
   std::unique_ptr<Data> data_;
   int n_ = 0;
-  JointVector limit_;   // (n), N*m or N, +inf where none
-  JointVector hold_kp_;  // (n), N*m/rad or N/m
-  JointVector hold_kd_;  // (n), N*m*s/rad or N*s/m
-  JointVector q_trip_;   // last valid measured position (n)
+  JointVector limit_;            // (n), N*m or N, +inf where none
+  JointVector hold_kp_;          // (n), N*m/rad or N/m
+  JointVector hold_kd_;          // (n), N*m*s/rad or N*s/m
+  JointVector q_trip_;           // last valid measured position (n)
   std::int64_t timeout_ns_ = 0;  // 0: no staleness check
   bool have_q_ = false;
   bool tripped_ = false;

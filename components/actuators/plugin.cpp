@@ -1,6 +1,6 @@
 // The ganglion_actuators plugin: the standard actuator components.
-#include "actuators/limits.hpp"
 #include "runtime/plugin.hpp"
+#include "actuators/limits.hpp"
 
 namespace {
 

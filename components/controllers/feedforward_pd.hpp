@@ -34,10 +34,8 @@ class FeedforwardPd final : public Component {
   static std::vector<ParamSpec> param_specs();
 
   Input<JointState> state{this, "state", "measured joint state (n = model joints)"};
-  Input<JointCommand> reference{this,
-                                "reference",
-                                "desired q, qdot, qddot and feed-forward effort (n)",
-                                {.required = false}};
+  Input<JointCommand> reference{
+      this, "reference", "desired q, qdot, qddot and feed-forward effort (n)", {.required = false}};
   Output<JointEffort> effort{this, "effort", "commanded joint efforts (n), N*m or N"};
 
  protected:

@@ -64,8 +64,7 @@ bool JointSetpoint::read(Component& owner, const Input<JointState>& state,
       owner.fault("reference has the wrong number of joints");
       return false;
     }
-    if (!r.q.allFinite() || !r.qdot.allFinite() || !r.qddot.allFinite() ||
-        !r.effort.allFinite()) {
+    if (!r.q.allFinite() || !r.qdot.allFinite() || !r.qddot.allFinite() || !r.effort.allFinite()) {
       owner.fault("reference is not finite");
       return false;
     }

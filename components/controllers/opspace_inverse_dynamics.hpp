@@ -84,10 +84,10 @@ class OpspaceInverseDynamics final : public Component {
   double posture_kp_ = 0.0;  // 1/s^2
   double posture_kd_ = 0.0;  // 1/s
   bool friction_ = true;
-  TaskVector a_;             // a* (m)
-  TaskVector force_;         // F (m), N; N*m
-  JointVector h_;            // C qdot + g (n)
-  JointVector tau0_;         // (n)
+  TaskVector a_;      // a* (m)
+  TaskVector force_;  // F (m), N; N*m
+  JointVector h_;     // C qdot + g (n)
+  JointVector tau0_;  // (n)
   std::uint64_t damped_ticks_ = 0;
   bool damped_ = false;
   TaskSetpoint setpoint_;

@@ -14,8 +14,8 @@ std::vector<ParamSpec> OpspacePdGravity::param_specs() {
       task_param_spec(),
       {"kp", ParamType::real_vector, std::nullopt, 0.0, 1e9, "N/m (x y z), N*m/rad (rx ry rz)",
        "task stiffness per axis (6 for pose, 3 for position)"},
-      {"kd", ParamType::real_vector, std::nullopt, 0.0, 1e9,
-       "N*s/m (x y z), N*m*s/rad (rx ry rz)", "task damping per axis (6 for pose, 3 for position)"},
+      {"kd", ParamType::real_vector, std::nullopt, 0.0, 1e9, "N*s/m (x y z), N*m*s/rad (rx ry rz)",
+       "task damping per axis (6 for pose, 3 for position)"},
       {"null_damping", ParamType::real, 0.0, 0.0, 1e9, "N*m*s/rad or N*s/m",
        "joint damping in the dynamically consistent null space (0: off)"},
   };
@@ -62,8 +62,8 @@ UpdateStatus OpspacePdGravity::update(const Tick&) noexcept {
   const auto J = data_->J.topRows(m);
   const Eigen::Matrix<double, 6, 1> e =
       pose_error(setpoint_.position(), setpoint_.rotation(), pose);
-  force_ = kp_.cwiseProduct(e.head(m)) +
-           kd_.cwiseProduct(setpoint_.velocity().head(m) - J * s.qdot);
+  force_ =
+      kp_.cwiseProduct(e.head(m)) + kd_.cwiseProduct(setpoint_.velocity().head(m) - J * s.qdot);
   JointEffort& out = effort.value();
   out.tau.noalias() = J.transpose() * force_;
   out.tau += gravity(model_, *data_, s.q);

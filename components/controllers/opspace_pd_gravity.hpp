@@ -56,8 +56,8 @@ class OpspacePdGravity final : public Component {
   OperationalSpace os_;         // used only when null_damping > 0
   int frame_ = -1;
   TaskSpace task_ = TaskSpace::kPose;
-  TaskVector kp_;  // (m), N/m; N*m/rad
-  TaskVector kd_;  // (m), N*s/m; N*m*s/rad
+  TaskVector kp_;              // (m), N/m; N*m/rad
+  TaskVector kd_;              // (m), N*s/m; N*m*s/rad
   double null_damping_ = 0.0;  // N*m*s/rad or N*s/m
   TaskVector force_;           // task-space wrench (m), N; N*m
   TaskSetpoint setpoint_;

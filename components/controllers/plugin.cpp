@@ -17,8 +17,7 @@ ganglion::PluginDescriptor describe() {
           ganglion::kRuntimeAbiVersion,
           {ganglion::component_type<Pd>(), ganglion::component_type<Pid>(),
            ganglion::component_type<PdGravity>(), ganglion::component_type<ComputedTorque>(),
-           ganglion::component_type<FeedforwardPd>(),
-           ganglion::component_type<OpspacePdGravity>(),
+           ganglion::component_type<FeedforwardPd>(), ganglion::component_type<OpspacePdGravity>(),
            ganglion::component_type<OpspaceInverseDynamics>()}};
 }
 

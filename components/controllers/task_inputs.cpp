@@ -9,12 +9,22 @@
 namespace ganglion::components {
 
 ParamSpec frame_param_spec() {
-  return {"frame", ParamType::string, std::nullopt, -kInf, kInf, "",
+  return {"frame",
+          ParamType::string,
+          std::nullopt,
+          -kInf,
+          kInf,
+          "",
           "controlled frame of the model (e.g. the Panda's 'flange')"};
 }
 
 ParamSpec task_param_spec() {
-  return {"task", ParamType::string, std::string("pose"), -kInf, kInf, "",
+  return {"task",
+          ParamType::string,
+          std::string("pose"),
+          -kInf,
+          kInf,
+          "",
           "'pose': position and orientation (6 rows), 'position': position only (3 rows)"};
 }
 
@@ -42,8 +52,8 @@ TaskVector task_gains(const Params& params, const std::string& name, TaskSpace t
   const int m = task_rows(task);
   if (static_cast<int>(values.size()) != m) {
     throw ConfigError("parameter '" + name + "' has " + std::to_string(values.size()) +
-                      " entries, the " + params.string("task") + " task has " +
-                      std::to_string(m) + (m == 6 ? " (x y z rx ry rz)" : " (x y z)"));
+                      " entries, the " + params.string("task") + " task has " + std::to_string(m) +
+                      (m == 6 ? " (x y z rx ry rz)" : " (x y z)"));
   }
   TaskVector v(m);
   for (int i = 0; i < m; ++i) v[i] = values[static_cast<std::size_t>(i)];
@@ -74,8 +84,8 @@ bool TaskSetpoint::read(Component& owner, const Input<CartesianCommand>& referen
   const CartesianCommand& r = reference.value();
   const double norm = r.pose.orientation.norm();
   if (!r.pose.position.allFinite() || !r.pose.orientation.coeffs().allFinite() ||
-      !r.twist.linear.allFinite() || !r.twist.angular.allFinite() ||
-      !r.linear_accel.allFinite() || !r.angular_accel.allFinite()) {
+      !r.twist.linear.allFinite() || !r.twist.angular.allFinite() || !r.linear_accel.allFinite() ||
+      !r.angular_accel.allFinite()) {
     owner.fault("reference is not finite");
     return false;
   }

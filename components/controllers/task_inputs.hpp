@@ -27,7 +27,9 @@ int frame_param(const Params& params, const Model& model);
 /// The `task` parameter; throws ConfigError unless "pose" or "position".
 TaskSpace task_param(const Params& params);
 /// Rows of a task: 6 for kPose, 3 for kPosition.
-inline int task_rows(TaskSpace task) { return task == TaskSpace::kPose ? 6 : 3; }
+inline int task_rows(TaskSpace task) {
+  return task == TaskSpace::kPose ? 6 : 3;
+}
 
 /// A task-space gain vector `name` with task_rows(task) entries (x y z, then
 /// rx ry rz for the pose task). Throws ConfigError otherwise.

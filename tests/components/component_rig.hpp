@@ -24,8 +24,7 @@ class Rig {
  public:
   explicit Rig(const Params& given) {
     graph_.add_group({.name = "control", .rate_hz = 1000});
-    component_ =
-        static_cast<C*>(&instantiate(graph_, component_type<C>(), "c", "control", given));
+    component_ = static_cast<C*>(&instantiate(graph_, component_type<C>(), "c", "control", given));
   }
   ~Rig() {
     if (exec_) exec_->stop();

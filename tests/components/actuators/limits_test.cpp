@@ -111,9 +111,10 @@ TEST_CASE("limits: NaN, Inf and a wrong size trip into the hold and report why")
     JointEffort command;
     const char* reason;
   };
-  for (const Bad& bad : {Bad{effort_of({0, 0, kNaN, 0, 0, 0, 0}), "command is not finite (NaN or Inf)"},
-                         Bad{effort_of({0, 0, 0, 0, 0, 0, -kInf}), "command is not finite (NaN or Inf)"},
-                         Bad{effort_of({1, 2, 3}), "command has the wrong number of joints"}}) {
+  for (const Bad& bad :
+       {Bad{effort_of({0, 0, kNaN, 0, 0, 0, 0}), "command is not finite (NaN or Inf)"},
+        Bad{effort_of({0, 0, 0, 0, 0, 0, -kInf}), "command is not finite (NaN or Inf)"},
+        Bad{effort_of({1, 2, 3}), "command has the wrong number of joints"}}) {
     CAPTURE(bad.reason);
     Params p;
     p.set("hold_kp", std::vector<double>{40.0});
@@ -140,7 +141,8 @@ TEST_CASE("limits: NaN, Inf and a wrong size trip into the hold and report why")
       r.step(effort_of({1, 1, 1, 1, 1, 1, 1}), s);
       CHECK(r.c().effort.sample().seq == seq_before + 1);
       CHECK(r.c().tripped());
-      const JointVector hold = gravity_from_energy(r.model, s.q) + 40.0 * (s1.q - s.q) - 4.0 * s.qdot;
+      const JointVector hold =
+          gravity_from_energy(r.model, s.q) + 40.0 * (s1.q - s.q) - 4.0 * s.qdot;
       CHECK(test::max_abs_diff(r.out(), hold.cwiseMax(-r.c().limits()).cwiseMin(r.c().limits())) <
             1e-6);
     }

@@ -77,9 +77,8 @@ class CartesianWave final : public Component {
     CartesianCommand& r = out.value();
     const double t = tick.time();
     r.pose.position = T0.translation() + 0.02 * Eigen::Vector3d(std::sin(t), std::cos(t), 0.0);
-    r.pose.orientation =
-        Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * std::sin(t), Eigen::Vector3d::UnitZ()) *
-                           T0.linear());
+    r.pose.orientation = Eigen::Quaterniond(
+        Eigen::AngleAxisd(0.1 * std::sin(t), Eigen::Vector3d::UnitZ()) * T0.linear());
     r.twist.linear = 0.02 * Eigen::Vector3d(std::cos(t), -std::sin(t), 0.0);
     r.twist.angular = Eigen::Vector3d(0.0, 0.0, 0.1 * std::cos(t));
     r.linear_accel = 0.02 * Eigen::Vector3d(-std::sin(t), -std::cos(t), 0.0);

@@ -5,10 +5,10 @@
 // acceleration; Lambda's damping is counted where the task is singular.
 #include <doctest/doctest.h>
 
+#include <Eigen/LU>
 #include "component_rig.hpp"
 #include "controller_test_util.hpp"
 #include "controllers/opspace_inverse_dynamics.hpp"
-#include <Eigen/LU>
 
 #include "robotics/dynamics/aba.hpp"
 #include "robotics/dynamics/crba.hpp"
@@ -97,13 +97,15 @@ void check_task_acceleration(const Setup& su, std::uint64_t salt) {
     v_d << r.twist.linear, r.twist.angular;
     a_d << r.linear_accel, r.angular_accel;
     const Vector6 v = J * s.qdot;
-    const Vector6 a_star = a_d + kd6.head<6>().cwiseProduct(v_d - v) + kp6.head<6>().cwiseProduct(e);
+    const Vector6 a_star =
+        a_d + kd6.head<6>().cwiseProduct(v_d - v) + kp6.head<6>().cwiseProduct(e);
 
     // The plant: ABA, then the frame's acceleration J qddot + Jdot qdot.
     const JointVector qddot = aba(m, d, s.q, s.qdot, out.tau);
     const Vector6 jdot_qdot = frame_jdot_qdot(m, d, s.q, s.qdot, f);
     const Vector6 xddot = J * qddot + jdot_qdot;
-    CHECK(test::max_abs_diff(xddot.head(k), a_star.head(k)) < 1e-9 * (1.0 + a_star.cwiseAbs().maxCoeff()));
+    CHECK(test::max_abs_diff(xddot.head(k), a_star.head(k)) <
+          1e-9 * (1.0 + a_star.cwiseAbs().maxCoeff()));
   }
 }
 
@@ -149,7 +151,9 @@ TEST_CASE("opspace_inverse_dynamics: the null-space posture torque makes no task
   }
 }
 
-TEST_CASE("opspace_inverse_dynamics: joint accelerations are Jbar (a* - Jdot qdot) + (I - Jbar J) qdd_0") {
+TEST_CASE(
+    "opspace_inverse_dynamics: joint accelerations are Jbar (a* - Jdot qdot) + (I - Jbar J) "
+    "qdd_0") {
   // From tau = J^T F + P (M qdd_0 + h) and M qddot + h = tau:
   //   qddot = Jbar (a* - Jdot qdot) + M^-1 P M qdd_0,  M^-1 P M = I - Jbar J,
   // so the posture acceleration qdd_0 = Kp_n (q_p - q) - Kd_n qdot acts in the
@@ -185,8 +189,7 @@ TEST_CASE("opspace_inverse_dynamics: joint accelerations are Jbar (a* - Jdot qdo
     const Vector6 a_star = a_d + 25.0 * (v_d - J * s.qdot) + 150.0 * e;
     const Eigen::VectorXd qdd0 = 40.0 * (posture - s.q) - 12.0 * s.qdot;
     const Eigen::VectorXd expected =
-        Jbar * (a_star - jdot_qdot) +
-        (Eigen::MatrixXd::Identity(7, 7) - Jbar * J) * qdd0;
+        Jbar * (a_star - jdot_qdot) + (Eigen::MatrixXd::Identity(7, 7) - Jbar * J) * qdd0;
     const JointVector qddot = aba(m, d, s.q, s.qdot, tau);
     CHECK(test::max_abs_diff(qddot, expected) < 1e-8 * (1.0 + expected.cwiseAbs().maxCoeff()));
   }
@@ -200,8 +203,10 @@ TEST_CASE("opspace_inverse_dynamics: a 6-D task on the 3-joint RRP is damped and
   JointState s(3);
   s.q = test::random_q(m, gen, 0.05);
   Vector6 e;
-  const CartesianCommand r = random_reference(forward_kinematics(m, d, s.q)[m.frame_id("tool")], gen, e);
-  const Result out = run(params_for(su, std::vector<double>(6, 100.0), std::vector<double>(6, 20.0)), s, r);
+  const CartesianCommand r =
+      random_reference(forward_kinematics(m, d, s.q)[m.frame_id("tool")], gen, e);
+  const Result out =
+      run(params_for(su, std::vector<double>(6, 100.0), std::vector<double>(6, 20.0)), s, r);
   CHECK(out.damped_ticks == 1);
   CHECK(out.tau.allFinite());
 }

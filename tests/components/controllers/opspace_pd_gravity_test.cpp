@@ -72,7 +72,8 @@ TEST_CASE("opspace_pd_gravity: zero error and zero velocity give exactly g(q)") 
   }
 }
 
-TEST_CASE("opspace_pd_gravity: a known pose offset and velocity give J^T (Kp e + Kd (v_d - v)) + g") {
+TEST_CASE(
+    "opspace_pd_gravity: a known pose offset and velocity give J^T (Kp e + Kd (v_d - v)) + g") {
   const Setup su{"panda/panda.urdf", "flange"};
   const Model m = test::load_model(su.file);
   Data d(m);
