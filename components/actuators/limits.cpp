@@ -88,6 +88,11 @@ void Limits::on_activate() {
   q_trip_.setZero(n_);
 }
 
+void Limits::on_deactivate() {
+  write_hold(state_valid() ? &state.value() : nullptr);
+  effort.flush();
+}
+
 bool Limits::state_valid() const noexcept {
   if (!state.has_value()) return false;
   const JointState& s = state.value();

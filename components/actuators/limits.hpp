@@ -45,6 +45,10 @@ enum class ActuatorStatus : std::int64_t {
 /// and activated again (or reset and configured again); a good command does
 /// not clear it.
 ///
+/// On deactivation (the executor has stopped its threads by then) it
+/// publishes the hold effort once more, at the last valid state, so that a
+/// drive reading its output after the run sees the safe command, not the last one.
+///
 /// It never enters `error` on bad input: an actuator in `error` would no
 /// longer be updated, and the plant or drive would keep seeing its last
 /// (stale, possibly bad) effort; a tripped guard keeps publishing the hold
@@ -76,6 +80,7 @@ class Limits final : public Component {
  protected:
   void on_configure(const Params& params) override;
   void on_activate() override;
+  void on_deactivate() override;
   UpdateStatus update(const Tick& tick) noexcept override;
 
  private:

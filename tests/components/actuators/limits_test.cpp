@@ -156,6 +156,19 @@ TEST_CASE("limits: NaN, Inf and a wrong size trip into the hold and report why")
   }
 }
 
+TEST_CASE("limits: deactivation publishes the hold effort once more") {
+  Params p;
+  p.set("hold_kd", std::vector<double>{3.0});
+  PandaRig r(p);
+  const JointState s = panda_state(6, r.model);
+  r.step(effort_of({1, 1, 1, 1, 1, 1, 1}), s);
+  const std::uint64_t seq = r.c().effort.sample().seq;
+  r.rig.stop();
+  CHECK(r.c().effort.sample().seq == seq + 1);
+  CHECK(test::max_abs_diff(r.out(), gravity_from_energy(r.model, s.q) - 3.0 * s.qdot) < 1e-6);
+  r.rig.start();  // (the rig stops it again at the end)
+}
+
 TEST_CASE("limits: a command older than command_timeout trips (the controller went quiet)") {
   Params p;
   p.set("command_timeout", 0.01);
