@@ -91,7 +91,8 @@ class CartesianWave final : public Component {
 // Builds wave -> C -> actuators.limits and runs 2000 ticks under an AllocationGuard.
 template <class C, class Reference>
 void check_no_allocation(const std::string& file, Params params) {
-  CAPTURE(C::kType);
+  const std::string type = C::kType;
+  CAPTURE(type);
   const Model m = test::load_model(file);
   Data d(m);
   auto gen = test::rng(600);
@@ -146,7 +147,7 @@ void check_no_allocation(const std::string& file, Params params) {
     ++published;
     CHECK(s.value.tau.allFinite());
   }
-  CHECK(published == 2000);
+  CHECK(published == 2000 + 1);  // every tick, and the hold on deactivation
 }
 
 Params gains(const std::string& kp_name, std::vector<double> kp, std::vector<double> kd) {
