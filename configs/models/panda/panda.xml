@@ -5,8 +5,10 @@
      principal axes' orientation, computed in double precision from the published full tensor,
      because MuJoCo 2.2's own diagonalisation of fullinertia is only good to ~1e-8). A dynamics
      oracle for the tests: armature, damping and frictionloss are 0, gravity 9.81 m/s^2
-     along -z, no geometry. The flange (0.107 m along z of link 7) carries no mass and is omitted.
-     Units: m, rad, kg, kg*m^2. -->
+     along -z. The links carry no geometry. The flange (0.107 m along z of link 7) is the
+     massless body panda_link8 with the site 'flange' (for a force/torque sensor, see
+     panda_scene.xml) and the massless sphere flange_tip (radius 0.02 m, collision bit 2), the
+     robot's only geom: neither changes the dynamics. Units: m, rad, kg, kg*m^2. -->
 <mujoco model="panda">
   <compiler angle="radian" balanceinertia="false"/>
   <option gravity="0 0 -9.81" timestep="0.001"/>
@@ -35,6 +37,10 @@
                 <body name="panda_link7" pos="0.087999999999999995 0 0" quat="0.70710678118654757 0.70710678118654746 0 0">
                   <joint name="panda_joint7" type="hinge" axis="0 0 1" range="-2.8973 2.8973"/>
                   <inertial pos="0.010517 -0.004252 0.061597" mass="0.735522" quat="0.7539865750842355 -0.091860790197955969 -0.6502405492065817 0.015908110650689776" diaginertia="0.00451802998091931 0.010105477144356223 0.01273449287472448"/>
+                  <body name="panda_link8" pos="0 0 0.107">
+                    <site name="flange" size="0.01"/>
+                    <geom name="flange_tip" type="sphere" size="0.02" mass="0" contype="2" conaffinity="2"/>
+                  </body>
                 </body>
               </body>
             </body>

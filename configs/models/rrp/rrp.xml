@@ -1,7 +1,10 @@
 <!-- The RRP robot of seed 004 as MJCF, written for ganglion to match rrp.urdf exactly: the
      fixed frame 0 (Tz(0.5) Rx(pi/2)) is folded into arm1's placement, quat w first. A dynamics
      oracle for the tests: armature, damping and frictionloss are 0, gravity 9.81 m/s^2 along
-     -z, no geometry. Units: m, rad, kg, kg*m^2. -->
+     -z. The links carry no geometry. The end effector (link3's origin, the URDF's 'tool') is the
+     massless body 'tool' with the site 'tool' (for a force/torque sensor, see rrp_scene.xml) and
+     the massless sphere tool_tip (radius 0.02 m, collision bit 2), the robot's only geom:
+     neither changes the dynamics. Units: m, rad, kg, kg*m^2. -->
 <mujoco model="rrp">
   <compiler angle="radian" balanceinertia="false"/>
   <option gravity="0 0 -9.81" timestep="0.001"/>
@@ -20,6 +23,10 @@
           <joint name="joint3" type="slide" axis="0 0 1" range="0 0.3"/>
           <inertial pos="0 0 -0.2" mass="1.0"
                     diaginertia="0.013466666666666667 0.013466666666666667 0.00026666666666666668"/>
+          <body name="tool">
+            <site name="tool" size="0.01"/>
+            <geom name="tool_tip" type="sphere" size="0.02" mass="0" contype="2" conaffinity="2"/>
+          </body>
         </body>
       </body>
     </body>
