@@ -278,11 +278,11 @@ void MujocoRobot::on_activate() {
   now_.effort.setZero();
 }
 
-bool MujocoRobot::mujoco_failed() noexcept {
+bool MujocoRobot::mujoco_failed(double tick_start) noexcept {
   for (int w : kFatalWarnings) {
     if (data_->warning[w].number != warnings_[w]) {
-      std::snprintf(reason_, sizeof reason_, "MuJoCo: %s at t = %.6f s", warning_text(w),
-                    data_->time);
+      std::snprintf(reason_, sizeof reason_, "MuJoCo: %s in the tick from t = %.6f s",
+                    warning_text(w), tick_start);
       fault(reason_);
       return true;
     }
@@ -369,8 +369,9 @@ void MujocoRobot::advance(const Tick&) noexcept {
     now_.effort.setZero();
   }
   for (int i = 0; i < n; ++i) data_->qfrc_applied[dof_adr_[i]] = now_.effort[i];
+  const double tick_start = data_->time;
   for (int s = 0; s < substeps_; ++s) mj_step(model_, data_);
-  mujoco_failed();
+  mujoco_failed(tick_start);
 }
 
 }  // namespace ganglion::plugins

@@ -50,7 +50,9 @@ namespace ganglion::plugins {
 /// differs from timestep * substeps by more than 1 ns, and MuJoCo reporting
 /// a bad qpos/qvel/qacc or a full contact or constraint buffer (MuJoCo
 /// resets or truncates its state then, so going on would be wrong physics).
-/// MuJoCo prints its own first warning of each kind to stdout.
+/// MuJoCo's default handler prints its first warning of each kind to stdout
+/// and appends it to MUJOCO_LOG.TXT in the working directory (the handler is
+/// process-wide, so the plugin leaves it alone).
 ///
 /// Deterministic: a run of k ticks is exactly k * substeps mj_step calls on
 /// the same mjModel, bit-identical to a hand-written mj_step loop with the
@@ -100,7 +102,7 @@ class MujocoRobot final : public Component {
   void find_contact_body(const std::string& body);
   void write_wrench() noexcept;
   void write_contact() noexcept;
-  bool mujoco_failed() noexcept;
+  bool mujoco_failed(double tick_start) noexcept;
   void release() noexcept;
 
   mjModel* model_ = nullptr;       // owned; compiled model (timestep, gravity overridden)

@@ -136,7 +136,7 @@ TEST_CASE("wrench_site, contact_body and initial_keyframe must name what the mod
   key.set("initial_keyframe", std::string("home"));
   CHECK(error_of(key) ==
         "component 'robot' (mujoco.robot): parameter 'initial_keyframe': the "
-        "model has no keyframe 'home'; its keyframes are: (none)");
+        "model has no keyframe 'home'; its keyframes are: ready");
 }
 
 TEST_CASE("parameter ranges: substeps >= 1, timestep >= 0") {

@@ -276,3 +276,59 @@ TEST_CASE("active ticks allocate nothing, with the wrench and contact outputs in
   CHECK(g->robot->contact.writes() == 2001);
   CHECK(g->robot->wrench.writes() == 2001);
 }
+
+namespace {
+std::string g_mujoco_warning;  // what MuJoCo's warning handler was given
+void capture_warning(const char* msg) {
+  g_mujoco_warning = msg;
+}
+}  // namespace
+
+TEST_CASE("MuJoCo's own divergence check (a huge qacc resets its state) faults the robot") {
+  // 1e12 N on joint 3 (1 kg): qacc ~ 1e12 > MuJoCo's 1e10 bound, so mj_step
+  // warns and resets the state; the component must not carry on from qpos0.
+  // The test's handler keeps MuJoCo's warning off stdout and checks it came.
+  g_mujoco_warning.clear();
+  mju_user_warning = capture_warning;
+  Params p;
+  p.set("model", kRrp).set("initial_position", std::vector<double>{0.3, -0.4, 0.1});
+  auto g = make_robot_graph(p);
+  g->source->constant = vec({0.0, 0.0, 0.0});
+  g->source->size = 3;
+  DeterministicExecutor exec(g->graph);
+  exec.start();
+  REQUIRE_FALSE(exec.run_for(3 * kMs).faulted);
+  g->source->constant = vec({0.0, 0.0, 1e12});
+  const RunStatus status = exec.run_for(10 * kMs);
+  exec.stop();
+  mju_user_warning = nullptr;
+  CHECK(status.faulted);
+  CHECK(status.fault ==
+        "robot: MuJoCo: bad number in qacc (MuJoCo reset the state) in the tick from t = "
+        "0.003000 s");
+  CHECK(g_mujoco_warning.find("QACC") != std::string::npos);
+  CHECK(g->drain().size() == 4);  // ticks 0..3 published; nothing after the fault
+}
+
+TEST_CASE("initial_keyframe starts from the keyframe; initial_position overrides its joints") {
+  // panda_scene.xml's 'ready' keyframe, written from Franka's ready pose.
+  const JointVector ready = vec({0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4});
+  const auto first_state = [](const Params& p) {
+    auto g = make_robot_graph(p, 1000.0, /*with_source=*/false);
+    DeterministicExecutor exec(g->graph);
+    exec.start();
+    REQUIRE_FALSE(exec.run_for(1 * kMs).faulted);
+    exec.stop();
+    return g->drain().at(0);
+  };
+  Params p;
+  p.set("model", kPanda).set("initial_keyframe", std::string("ready"));
+  CHECK(max_abs_diff(first_state(p).q, ready) < 1e-15);
+  // Only joint 4 and joint 1 mapped, in that order: their initial values win.
+  p.set("joints", std::vector<std::string>{"panda_joint4", "panda_joint1"});
+  p.set("initial_position", std::vector<double>{-1.0, 0.5});
+  p.set("initial_velocity", std::vector<double>{0.25, 0.0});
+  const JointState s = first_state(p);
+  CHECK(s.q == vec({-1.0, 0.5}));
+  CHECK(s.qdot == vec({0.25, 0.0}));
+}
