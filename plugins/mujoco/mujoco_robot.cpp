@@ -93,7 +93,7 @@ std::vector<ParamSpec> MujocoRobot::param_specs() {
       {"wrench_site", ParamType::string, std::string{}, -INFINITY, INFINITY, "",
        "site carrying a <force> and a <torque> sensor, published on `wrench`; empty: none"},
       {"contact_body", ParamType::string, std::string{}, -INFINITY, INFINITY, "",
-       "body whose total contact wrench is published on `contact`; empty: none"},
+       "body whose geoms' total contact wrench is published on `contact`; empty: none"},
   };
 }
 

@@ -41,7 +41,8 @@ namespace ganglion::plugins {
 /// at ctrl = 0 (a position servo would then pull to 0: use models without).
 ///
 /// Joints not listed in `joints` (and free or ball joints) are simulated
-/// but unactuated and unpublished.
+/// but unactuated and unpublished. Each activation restarts the simulation
+/// from the initial state.
 ///
 /// Faults (the component enters `error` and the executor stops updating it:
 /// the simulation freezes in its last state and publishes nothing more):
@@ -78,8 +79,8 @@ class MujocoRobot final : public Component {
                         "force (N) and torque (N*m) of the `wrench_site` force/torque sensors: "
                         "exerted by the parent body on the site's body, at the site, site axes"};
   Output<Wrench> contact{this, "contact",
-                         "total contact force (N) and moment (N*m) on `contact_body`, about "
-                         "the body's origin, world axes"};
+                         "total contact force (N) and moment (N*m) on the geoms of "
+                         "`contact_body`, about the body's origin, world axes"};
 
   /// The MuJoCo model (nullptr until configured). Tests read it.
   const mjModel* model() const { return model_; }
