@@ -21,6 +21,7 @@
 #include "runtime/graph_builder.hpp"
 #include "runtime/graph_loader.hpp"
 #include "runtime/realtime_executor.hpp"
+#include "runtime/run.hpp"
 #include "runtime/run_view.hpp"
 #include "plot.hpp"
 
@@ -256,8 +257,17 @@ std::vector<Recording> open_recordings(Graph& graph, const GraphSpec& spec,
 
 void drain(Graph& graph, std::vector<Recording>& recordings, std::ostream& err) {
   for (auto& rec : recordings) rec.tap->drain(rec.file.get());
-  for (const auto& s : graph.services()) s->poll();
   drain_logs(graph, err);
+}
+
+void poll_services(Graph& graph) {
+  for (const auto& s : graph.services()) s->poll();
+}
+
+void report_services(Graph& graph, std::ostream& out) {
+  for (const auto& s : graph.services()) {
+    for (const std::string& line : s->report()) out << "  " << line << "\n";
+  }
 }
 
 void start_services(Graph& graph, const RunView& view) {
@@ -266,9 +276,7 @@ void start_services(Graph& graph, const RunView& view) {
 
 void stop_services(Graph& graph, std::ostream& out) {
   for (const auto& s : graph.services()) s->stop();
-  for (const auto& s : graph.services()) {
-    for (const std::string& line : s->report()) out << "  " << line << "\n";
-  }
+  report_services(graph, out);
 }
 
 /// The progress line of a long deterministic run, on a terminal only.
@@ -353,34 +361,26 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   };
 
   if (deterministic) {
-    DeterministicExecutor exec(*graph);
-    exec.start();
-    const DeterministicRunView view(exec, *graph);
-    start_services(*graph, view);
     // A progress line on a terminal, for runs long enough to need one.
     Progress progress(&err == &std::cerr && isatty(STDERR_FILENO) != 0, total);
-    // Slices of at most 0.25 s of simulated time, draining taps and logs between them.
-    RunStatus status;
-    while (exec.now_ns() < total && !status.faulted) {
-      const RunStatus s = exec.run_for(std::min<std::int64_t>(250'000'000, total - exec.now_ns()));
-      status.ticks += s.ticks;
-      status.faulted = s.faulted;
-      status.fault = s.fault;
-      drain(*graph, recordings, err);
-      if (wall() > 1.0) progress.show(exec.now_ns(), wall());
-    }
+    // Slices of 0.25 s of simulated time, draining taps and logs between them.
+    const DeterministicRun run =
+        run_deterministic(*graph, total, [&](const DeterministicExecutor& exec) {
+          drain(*graph, recordings, err);
+          if (wall() > 1.0) progress.show(exec.now_ns(), wall());
+        });
     progress.clear();
-    exec.stop();
     drain(*graph, recordings, err);
-    const double w = wall();
-    out << spec.file.string() << ": ran " << status.ticks << " ticks, " << exec.now_ns() * 1e-9
-        << " s simulated in " << w << " s (" << (w > 0 ? exec.now_ns() * 1e-9 / w : 0)
+    const RunStatus& status = run.status;
+    const double w = run.wall_seconds;
+    out << spec.file.string() << ": ran " << status.ticks << " ticks, " << run.simulated_ns * 1e-9
+        << " s simulated in " << w << " s (" << (w > 0 ? run.simulated_ns * 1e-9 / w : 0)
         << "x real time)\n";
     for (std::size_t i = 0; i < graph->groups().size(); ++i) {
-      out << "  thread " << graph->groups()[i].spec.name << ": " << exec.tick_counts()[i]
+      out << "  thread " << graph->groups()[i].spec.name << ": " << run.tick_counts[i]
           << " ticks\n";
     }
-    stop_services(*graph, out);
+    report_services(*graph, out);
     if (status.faulted) {
       err << "ganglion: run stopped: " << status.fault
           << " (all components deactivated: the safe state)\n";
@@ -412,6 +412,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
           total == 0 ? 100
                      : std::clamp<std::int64_t>((total - exec.elapsed_ns()) / 1'000'000, 1, 100)));
       drain(*graph, recordings, err);
+      poll_services(*graph);
     }
     exec.stop();
     g_running.store(nullptr);

@@ -11,6 +11,7 @@ add_library(ganglion_runtime SHARED
   plugin_registry.cpp
   realtime_executor.cpp
   recording_service.cpp
+  run.cpp
   rate_group.cpp
   text.cpp
   version.cpp
