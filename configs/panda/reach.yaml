@@ -42,7 +42,14 @@ components:
       posture_kd: 10
   limits:
     type: actuators.limits
-    params: {model: ../models/panda/panda.urdf}
+    # After a trip: g(q) + hold_kp (q_trip - q) - hold_kd qdot, holding where it tripped.
+    # Gains per joint from the ready pose's M_ii for wn = 20 rad/s, critically damped
+    # (kp = wn^2 M_ii, kd = 2 wn M_ii); kd dt / M_ii = 0.04, far inside the explicit
+    # damping limit of 2 at 1 kHz (the wrist's M_77 is only 0.005 kg*m^2).
+    params:
+      model: ../models/panda/panda.urdf
+      hold_kp: [180, 580, 350, 320, 11, 13, 2]
+      hold_kd: [18, 58, 35, 32, 1.1, 1.3, 0.2]
 connections:
   - robot.state -> fk.state
   - fk.pose -> planner.pose

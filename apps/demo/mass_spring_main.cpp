@@ -1,4 +1,4 @@
-// ganglion-demo: seed 000's mass-spring-damper. A PD controller on a point
+// ganglion-demo-mass-spring: seed 000's mass-spring-damper. A PD controller on a point
 // mass, stepped from 0 to 0.1 m, with the damping chosen for zeta = 1
 // (critical, d = 2 sqrt(k m)), 0.2 (under-damped) and 2 (over-damped).
 // Prints measured overshoot and 2% settling time next to the closed form.

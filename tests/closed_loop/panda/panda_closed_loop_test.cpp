@@ -1,0 +1,241 @@
+// The Panda in MuJoCo under the shipped configs, in deterministic mode (no
+// wall-clock assertion anywhere):
+// - configs/panda/reach.yaml (the demo): operational-space inverse dynamics
+//   reaches the goal within 1 mm / 1 mrad; the null-space posture task moves
+//   the arm afterwards without moving the hand, and settles where the posture
+//   error has no null-space component; with the goal at the start pose the
+//   posture is held exactly;
+// - configs/panda/joint_trajectory.yaml: computed torque tracks a quintic
+//   trajectory with max error < 1e-3 rad under the exact model;
+// - actuators.limits trips on an injected NaN and holds the arm;
+// - two runs write byte-identical CSV; no allocation in any active tick.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "demo/panda_reach.hpp"
+#include "robotics/dynamics/operational_space.hpp"
+#include "robotics/model/model_file.hpp"
+#include "robotics/types/joint_command.hpp"
+#include "robotics/types/joint_state.hpp"
+#include "runtime/component_type.hpp"
+#include "runtime/deterministic_executor.hpp"
+#include "runtime/graph_builder.hpp"
+#include "runtime/graph_loader.hpp"
+#include "runtime/run.hpp"
+#include "support/alloc_counter.hpp"
+
+using namespace ganglion;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kConfigs = GANGLION_CONFIG_DIR;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ganglion_closed_loop_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The ready pose of configs/panda/reach.yaml (its posture).
+JointVector ready() {
+  JointVector q(7);
+  q << 0, -0.785398163, 0, -2.35619449, 0, 1.570796327, 0.785398163;
+  return q;
+}
+
+/// Passes efforts through until `at` s, then writes NaN into joint `joint`:
+/// a controller gone wrong, between the controller and the actuator guard.
+class NanInjector final : public Component {
+ public:
+  static constexpr const char* kType = "test.nan_injector";
+  static constexpr const char* kDoc = "passes efforts, then injects a NaN";
+  static std::vector<ParamSpec> param_specs() {
+    return {{"at", ParamType::real, 1.0, 0.0, 1e9, "s", "time of the NaN"}};
+  }
+  Input<JointEffort> in{this, "in", "efforts"};
+  Output<JointEffort> out{this, "out", "efforts, or a NaN after `at`"};
+
+ protected:
+  void on_configure(const Params& p) override { at_ns_ = std::llround(p.real("at") * 1e9); }
+  UpdateStatus update(const Tick& tick) noexcept override {
+    if (!in.has_value()) return UpdateStatus::ok;
+    out.value() = in.value();
+    if (tick.time_ns >= at_ns_) out.value().tau[3] = std::nan("");
+    out.commit();
+    return UpdateStatus::ok;
+  }
+
+ private:
+  std::int64_t at_ns_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("operational-space inverse dynamics reaches the goal; the null space keeps the hand") {
+  demo::PandaReachOptions o;
+  o.plot = false;
+  const demo::PandaReachResult r = demo::run_panda_reach(o);
+  MESSAGE("reach: final " << r.position_error_m << " m, " << r.orientation_error_rad
+                          << " rad; tracking " << r.max_tracking_error_m << " m; hold drift "
+                          << r.max_hold_drift_m << " m; peak effort " << r.peak_effort);
+  REQUIRE_FALSE(r.faulted);
+  CHECK(r.position_error_m < 1e-3);
+  CHECK(r.orientation_error_rad < 1e-3);
+  CHECK(r.max_tracking_error_m < 1e-3);  // along the whole 3 s path
+  CHECK(r.actuator_status != 3);         // never tripped
+  CHECK(r.peak_effort_ratio < 1.0);      // within every joint's limit
+  // After the path the posture task swings the arm through its self-motion
+  // (the goal pose is incompatible with the ready posture), yet the hand stays.
+  CHECK((r.final_q - ready()).cwiseAbs().maxCoeff() > 0.3);
+  CHECK(r.max_hold_drift_m < 1e-4);
+  // It settles where the posture error lies in the task's row space: the
+  // dynamically consistent null-space component (I - Jbar J)(q_p - q) vanishes.
+  const Model m = load_model_file(kConfigs + "/models/panda/panda.urdf");
+  Data d(m);
+  OperationalSpace os;
+  operational_space(m, d, r.final_q, JointVector::Zero(7), m.frame_id("flange"),
+                    TaskSpace::kPose, os);
+  const JointVector null_error =
+      (JointMatrix::Identity(7, 7) - os.Jbar * os.J) * (ready() - r.final_q);
+  MESSAGE("null-space posture error at the end: " << null_error.norm());
+  CHECK(null_error.norm() < 1e-3);
+}
+
+TEST_CASE("with the goal at the start pose the posture is held exactly") {
+  demo::PandaReachOptions o;
+  o.plot = false;
+  o.duration_s = 3.0;
+  o.overrides = {"planner.positions=[0.3068905666, 0, 0.5902820523]",
+                 "planner.orientations=[0, 0.9238795325, -0.3826834324, 0]"};
+  const demo::PandaReachResult r = demo::run_panda_reach(o);
+  REQUIRE_FALSE(r.faulted);
+  CHECK((r.final_q - ready()).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(r.position_error_m < 1e-6);
+}
+
+TEST_CASE("two deterministic runs write byte-identical CSV") {
+  demo::PandaReachOptions o;
+  o.plot = false;
+  o.duration_s = 2.0;
+  o.output_dir = fresh_dir("a");
+  const demo::PandaReachResult a = demo::run_panda_reach(o);
+  o.output_dir = fresh_dir("b");
+  const demo::PandaReachResult b = demo::run_panda_reach(o);
+  const std::string ca = read(a.csv), cb = read(b.csv);
+  CHECK(ca.size() > 100000);
+  CHECK(ca == cb);
+}
+
+TEST_CASE("computed torque tracks the quintic joint trajectory within 1e-3 rad") {
+  GraphSpec spec = load_graph_spec(kConfigs + "/panda/joint_trajectory.yaml");
+  spec.sections.clear();  // no recording: the test taps what it checks
+  PluginRegistry registry;
+  auto graph = build_unfinalized_graph(spec, registry);
+  auto state = graph->tap<JointState>("robot.state", 1024);
+  auto reference = graph->tap<JointCommand>("planner.reference", 1024);
+  graph->finalize();
+  double worst = 0, moved = 0;
+  auto drain = [&] {
+    Sample<JointState> s;
+    Sample<JointCommand> ref;
+    while (state->pop(s) && reference->pop(ref)) {
+      REQUIRE(s.stamp_ns == ref.stamp_ns);
+      worst = std::max(worst, (ref.value.q - s.value.q).cwiseAbs().maxCoeff());
+      moved = std::max(moved, (s.value.q - ready()).cwiseAbs().maxCoeff());
+    }
+  };
+  const DeterministicRun run =
+      run_deterministic(*graph, 7'000'000'000, [&](const DeterministicExecutor&) { drain(); });
+  drain();
+  MESSAGE("computed torque: max tracking error " << worst << " rad over a motion of " << moved
+                                                 << " rad");
+  CHECK_FALSE(run.status.faulted);
+  CHECK(moved > 0.8);
+  CHECK(worst < 1e-3);
+}
+
+TEST_CASE("the actuator guard trips on an injected NaN and holds the arm") {
+  GraphSpec spec = load_graph_spec(kConfigs + "/panda/reach.yaml");
+  spec.sections.clear();
+  ComponentSpec injector;
+  injector.name = "injector";
+  injector.type = NanInjector::kType;
+  injector.thread = "control";
+  injector.params["at"] = RawParam{false, "2.0", {}, {}};
+  spec.components.push_back(injector);
+  for (ConnectionSpec& c : spec.connections) {
+    if (c.from == "controller.effort") c.from = "injector.out";
+  }
+  ConnectionSpec feed;
+  feed.from = "controller.effort";
+  feed.to = "injector.in";
+  spec.connections.push_back(feed);
+  PluginRegistry registry;
+  registry.add(component_type<NanInjector>(), "the test");
+  auto graph = build_unfinalized_graph(spec, registry);
+  auto status = graph->tap<std::int64_t>("limits.status", 4096);
+  auto state = graph->tap<JointState>("robot.state", 4096);
+  graph->finalize();
+  std::int64_t first_trip_ns = -1;
+  JointVector q_trip, q_last;
+  double drift = 0;
+  auto drain = [&] {
+    Sample<std::int64_t> st;
+    Sample<JointState> s;
+    while (status->pop(st) && state->pop(s)) {
+      if (st.value == 3 && first_trip_ns < 0) {
+        first_trip_ns = st.stamp_ns;
+        q_trip = s.value.q;
+      }
+      if (first_trip_ns >= 0) drift = std::max(drift, (s.value.q - q_trip).cwiseAbs().maxCoeff());
+      q_last = s.value.q;
+    }
+  };
+  const DeterministicRun run =
+      run_deterministic(*graph, 4'000'000'000, [&](const DeterministicExecutor&) { drain(); });
+  drain();
+  CHECK_FALSE(run.status.faulted);  // the guard holds; nothing enters `error`
+  CHECK(first_trip_ns == 2'000'000'000);
+  MESSAGE("after the trip the arm moved at most " << drift << " rad in 2 s");
+  // The hold (g(q) + kp (q_trip - q) - kd qdot, wn = 20 rad/s per joint) stops
+  // the arm, moving at ~0.35 rad/s when it tripped, and pulls it back.
+  CHECK(drift < 0.05);
+  MESSAGE("offset from the trip pose at the end: " << (q_last - q_trip).transpose());
+  CHECK((q_last - q_trip).cwiseAbs().maxCoeff() < 1e-3);
+}
+
+TEST_CASE("no allocation in any active tick of the Panda graphs") {
+  if (!test::allocation_counting_available()) {
+    MESSAGE("allocation counting unavailable in this build");
+    return;
+  }
+  for (const char* config : {"/panda/reach.yaml", "/panda/joint_trajectory.yaml"}) {
+    CAPTURE(config);
+    GraphSpec spec = load_graph_spec(kConfigs + config);
+    spec.sections.clear();
+    PluginRegistry registry;
+    auto graph = build_graph(spec, registry);
+    DeterministicExecutor exec(*graph);
+    exec.start();
+    exec.run_for(10'000'000);  // the planner latches its start in its first tick
+    test::AllocationGuard guard;
+    const RunStatus s = exec.run_for(3'000'000'000);
+    const auto count = guard.count();
+    exec.stop();
+    CHECK_FALSE(s.faulted);
+    CHECK(count == 0);
+  }
+}
