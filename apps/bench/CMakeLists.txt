@@ -47,3 +47,14 @@ target_include_directories(ganglion-bench-dynamics PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/robotics/kinematics ${PROJECT_SOURCE_DIR}/tests/robotics/dynamics)
 target_compile_definitions(ganglion-bench-dynamics PRIVATE
   GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
+
+# Framework overhead in simulation: the Panda reach graph against a raw MuJoCo loop with the
+# same law written out by hand (raw MuJoCo the peer).
+find_package(mujoco REQUIRED)
+ganglion_add_benchmark(NAME ganglion-bench-sim
+  SOURCES sim_overhead_bench.cpp
+  LIBS ganglion::runtime ganglion::robotics mujoco::mujoco)
+target_compile_definitions(ganglion-bench-sim PRIVATE
+  GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(ganglion-bench-sim ganglion_mujoco ganglion_kinematics ganglion_planners
+  ganglion_controllers ganglion_actuators)
