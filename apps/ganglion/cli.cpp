@@ -367,7 +367,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const DeterministicRun run =
         run_deterministic(*graph, total, [&](const DeterministicExecutor& exec) {
           drain(*graph, recordings, err);
-          if (wall() > 1.0) progress.show(exec.now_ns(), wall());
+          if (wall() > 0.5) progress.show(exec.now_ns(), wall());
         });
     progress.clear();
     drain(*graph, recordings, err);

@@ -5,4 +5,6 @@ add_dependencies(apps_ganglion_cli_test ganglion_test_plugins
 target_compile_definitions(apps_ganglion_cli_test PRIVATE
   GANGLION_TEST_CONFIG_DIR="${PROJECT_SOURCE_DIR}/tests/runtime/configs"
   GANGLION_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/runtime/plugins"
-  GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  GANGLION_BIN="$<TARGET_FILE:ganglion>")
+add_dependencies(apps_ganglion_cli_test ganglion)

@@ -240,3 +240,22 @@ TEST_CASE("plot draws joint, error, effort and task figures of a recording as PN
   CHECK(e.code == 1);
   CHECK(e.err.find("is not a recording") != std::string::npos);
 }
+
+TEST_CASE("a long deterministic run shows progress on a terminal only") {
+  // ~2 s of wall time here: the progress line appears after half a second.
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_progress_test";
+  std::filesystem::create_directories(dir);
+  const std::string run = std::string(GANGLION_BIN) + " run " + GANGLION_CONFIG_DIR +
+                          "/mass_spring.yaml --deterministic --duration 10000";
+  const auto tty = dir / "tty.txt", pipe = dir / "pipe.txt";
+  // script(1) gives the command a pseudo-terminal.
+  REQUIRE(std::system(("script -qec '" + run + "' /dev/null > " + tty.string()).c_str()) == 0);
+  REQUIRE(std::system((run + " > " + pipe.string() + " 2>&1").c_str()) == 0);
+  const std::string on_tty = read(tty.string()), on_pipe = read(pipe.string());
+  CHECK(on_tty.find("s simulated, ") != std::string::npos);
+  CHECK(on_tty.find("/ 10000.00 s simulated") != std::string::npos);
+  CHECK(on_tty.find("x real time   \r") != std::string::npos);
+  CHECK(on_pipe.find('\r') == std::string::npos);
+  CHECK(on_pipe.find("/ 10000.00 s simulated") == std::string::npos);
+  CHECK(on_pipe.find("ran 10000000 ticks") != std::string::npos);
+}
