@@ -200,7 +200,20 @@ void MujocoRobot::find_contact_body(const std::string& body) {
   }
 }
 
+namespace {
+
+// MuJoCo's default warning handler prints to stdout and appends to
+// MUJOCO_LOG.TXT: I/O, from inside mj_step on the real-time thread. The
+// component reads the warning counters in mjData itself and faults with its
+// own text, so the text MuJoCo would print is not needed: a handler that does
+// nothing keeps mj_step free of I/O.
+void silent_warning(const char*) {}
+
+}  // namespace
+
 void MujocoRobot::on_configure(const Params& params) {
+  // Only if nobody in the process installed a handler of their own.
+  if (mju_user_warning == nullptr) mju_user_warning = &silent_warning;
   release();
   const std::string path = params.path("model");
   load_model(path);

@@ -51,9 +51,10 @@ namespace ganglion::plugins {
 /// differs from timestep * substeps by more than 1 ns, and MuJoCo reporting
 /// a bad qpos/qvel/qacc or a full contact or constraint buffer (MuJoCo
 /// resets or truncates its state then, so going on would be wrong physics).
-/// MuJoCo's default handler prints its first warning of each kind to stdout
-/// and appends it to MUJOCO_LOG.TXT in the working directory (the handler is
-/// process-wide, so the plugin leaves it alone).
+/// MuJoCo's default warning handler would print to stdout and append to
+/// MUJOCO_LOG.TXT from inside mj_step; configure() installs a silent handler
+/// (unless the process set mju_user_warning itself), and the fault reason
+/// names the warning instead.
 ///
 /// Deterministic: a run of k ticks is exactly k * substeps mj_step calls on
 /// the same mjModel, bit-identical to a hand-written mj_step loop with the

@@ -308,6 +308,11 @@ TEST_CASE("MuJoCo's own divergence check (a huge qacc resets its state) faults t
         "0.003000 s");
   CHECK(g_mujoco_warning.find("QACC") != std::string::npos);
   CHECK(g->drain().size() == 4);  // ticks 0..3 published; nothing after the fault
+  // Without a handler of the process's own, configure installs a silent one:
+  // no printing or log file from inside mj_step on a real-time thread.
+  auto quiet = make_robot_graph(p);
+  CHECK(mju_user_warning != nullptr);
+  CHECK(mju_user_warning != capture_warning);
 }
 
 TEST_CASE("initial_keyframe starts from the keyframe; initial_position overrides its joints") {
