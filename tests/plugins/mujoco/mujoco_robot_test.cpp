@@ -311,8 +311,8 @@ TEST_CASE("MuJoCo's own divergence check (a huge qacc resets its state) faults t
   // Without a handler of the process's own, configure installs a silent one:
   // no printing or log file from inside mj_step on a real-time thread.
   auto quiet = make_robot_graph(p);
-  CHECK(mju_user_warning != nullptr);
-  CHECK(mju_user_warning != capture_warning);
+  const bool installed = mju_user_warning != nullptr && mju_user_warning != capture_warning;
+  CHECK(installed);
 }
 
 TEST_CASE("initial_keyframe starts from the keyframe; initial_position overrides its joints") {
