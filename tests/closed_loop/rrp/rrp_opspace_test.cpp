@@ -1,0 +1,94 @@
+// Seed 004 secs. 6.4 and 6.5 on the RRP robot in MuJoCo: operational-space
+// PD + gravity to the pose of q_d = (pi/3, -pi/2, -0.1)
+// (configs/rrp/opspace_pd_gravity.yaml), and operational-space inverse
+// dynamics along the Cartesian path through the tool positions of sec. 6.2's
+// via points (configs/rrp/opspace_inverse_dynamics.yaml). The goals are
+// computed here from the robotics model's forward kinematics, independently
+// of the numbers written into the configs.
+#include <doctest/doctest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "robotics/kinematics/forward_kinematics.hpp"
+#include "robotics/model/data.hpp"
+#include "rrp_run.hpp"
+
+using namespace ganglion;
+using namespace ganglion::test;
+
+namespace {
+
+constexpr double kH = 1e-3;  // s, one tick
+
+/// The pose of the tool frame at q, base frame (robotics library FK).
+Eigen::Isometry3d tool_pose(const JointVector& q) {
+  const Model& model = rrp_model();
+  Data data(model);
+  return frame_forward_kinematics(model, data, q, model.frame_id("tool"));
+}
+
+/// Rotation angle between two orientations, rad.
+double angle_between(const Eigen::Quaterniond& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a.toRotationMatrix() * b.transpose()).angle();
+}
+
+}  // namespace
+
+TEST_CASE("6.4 operational-space PD + gravity reaches the pose of q_d") {
+  const ConfigRun run = run_rrp_config("opspace_pd_gravity", 5.0, true);
+  REQUIRE_FALSE(run.status.faulted);
+  REQUIRE(run.poses.size() == 5000);
+  CHECK(run.count_status(3) == 0);
+  const int clamped = run.count_status(1);
+  MESSAGE("ticks clamped by actuators.limits: " << clamped);
+  CHECK(clamped < 100);  // the first instants of a stiff step only
+
+  const JointVector q_d = q3(kPi / 3, -kPi / 2, -0.1);
+  const Eigen::Isometry3d goal = tool_pose(q_d);
+  // The config's goal is this pose (written into it by hand).
+  CHECK((run.task_refs.front().pose.position - goal.translation()).norm() < 1e-12);
+  CHECK(angle_between(run.task_refs.front().pose.orientation, goal.linear()) < 1e-12);
+
+  const Pose& last = run.poses.back();
+  const double position_error = (last.position - goal.translation()).norm();
+  const double orientation_error = angle_between(last.orientation, goal.linear());
+  MESSAGE("final position error " << position_error << " m, orientation error " << orientation_error
+                                  << " rad");
+  CHECK(position_error < 1e-3);
+  CHECK(orientation_error < 1e-3);
+  // The pose is q_d's on the same elbow branch: the arm ends at q_d itself.
+  CHECK(max_abs_diff(run.states.back().q, q_d) < 1e-3);
+}
+
+TEST_CASE("6.5 operational-space inverse dynamics follows the path and reaches its end") {
+  const ConfigRun run = run_rrp_config("opspace_inverse_dynamics", 6.0, true);
+  REQUIRE_FALSE(run.status.faulted);
+  REQUIRE(run.poses.size() == 6000);
+  REQUIRE(run.task_refs.size() == 6000);
+  CHECK(run.count_status(3) == 0);
+  CHECK(run.count_status(1) == 0);  // never saturated
+
+  // The path visits the tool positions of the seed's joint-space via points.
+  for (const ViaPoint& v : seed_via_points()) {
+    const auto k = static_cast<std::size_t>(std::lround(v.t / kH));
+    CAPTURE(v.t);
+    CHECK((run.task_refs[k].pose.position - tool_pose(v.q).translation()).norm() < 1e-12);
+    CHECK(run.task_refs[k].twist.linear.norm() < 1e-12);  // at rest there
+  }
+
+  // Tracking: with the plant equal to the model, a* is the tool's
+  // acceleration up to the held-effort discretisation (see
+  // rrp_inverse_dynamics_test.cpp); the position stays within 1 mm of the
+  // moving reference all along (measured: ~0.16 mm at ~1.3 m/s).
+  double max_error = 0.0;
+  for (std::size_t k = 0; k < run.poses.size(); ++k) {
+    max_error =
+        std::max(max_error, (run.task_refs[k].pose.position - run.poses[k].position).norm());
+  }
+  const Eigen::Vector3d goal = tool_pose(seed_via_points().back().q).translation();
+  const double final_error = (run.poses.back().position - goal).norm();
+  MESSAGE("max tracking error " << max_error << " m, final position error " << final_error << " m");
+  CHECK(max_error < 1e-3);
+  CHECK(final_error < 1e-3);
+}

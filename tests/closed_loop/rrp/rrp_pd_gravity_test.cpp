@@ -1,0 +1,100 @@
+// Seed 004 sec. 6.1 on the RRP robot in MuJoCo: joint PD with gravity
+// compensation (configs/rrp/pd_gravity.yaml), without it (pd_no_gravity.yaml)
+// and with the constant g(q_d) (pd_gravity_desired.yaml), each from rest at
+// q = 0 to the seed's q_d = (pi/4, -pi/6, -0.3).
+#include <doctest/doctest.h>
+
+#include "robotics/dynamics/rnea.hpp"
+#include "robotics/model/data.hpp"
+#include "rrp_run.hpp"
+
+using namespace ganglion;
+using namespace ganglion::test;
+
+namespace {
+
+constexpr double kDuration = 5.0;  // s: the configs' documented run length
+
+/// The common checks of a set-point run: no fault, every tick recorded,
+/// the actuator guard never tripped, only a short clamped start.
+void check_healthy(const ConfigRun& run) {
+  REQUIRE_FALSE(run.status.faulted);
+  REQUIRE(run.states.size() == 5000);
+  REQUIRE(run.actuator.size() == 5000);
+  CHECK(run.count_status(3) == 0);
+  // The step saturates joints 1 and 2 (KP e ~ 200 N*m against limits of 100
+  // and 50 N*m) only until the arm gets going.
+  const int clamped = run.count_status(1);
+  MESSAGE("ticks clamped by actuators.limits: " << clamped);
+  CHECK(clamped < 100);
+}
+
+/// The rest position under tau = Kp (q_d - q) - Kd qdot (no gravity term):
+/// at rest (qdot = 0) the plant needs g(q) = Kp (q_d - q), i.e.
+/// q = q_d - Kp^-1 g(q), solved by fixed-point iteration with the robotics
+/// library's RNEA gravity. The map is a contraction here:
+/// |Kp^-1 dg/dq| <= ~30 N*m/rad / 240 N*m/rad ~ 0.13, so 100 iterations
+/// leave an error far below 1e-12.
+JointVector no_gravity_equilibrium(const JointVector& q_d, const JointVector& kp) {
+  const Model& model = rrp_model();
+  Data data(model);
+  JointVector q = q_d;
+  for (int i = 0; i < 100; ++i) {
+    q = q_d - gravity(model, data, q).cwiseQuotient(kp);
+  }
+  const JointVector residual = kp.cwiseProduct(q_d - q) - gravity(model, data, q);
+  REQUIRE(residual.cwiseAbs().maxCoeff() < 1e-10);
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("6.1 PD + gravity compensation converges to q_d") {
+  const ConfigRun run = run_rrp_config("pd_gravity", kDuration, false);
+  check_healthy(run);
+  const JointState& last = run.states.back();
+  const double error = max_abs_diff(last.q, seed_q_d());
+  MESSAGE("final |q_d - q|_inf = " << error
+                                   << ", |qdot|_inf = " << last.qdot.cwiseAbs().maxCoeff());
+  CHECK(error < 1e-3);
+  CHECK(last.qdot.cwiseAbs().maxCoeff() < 1e-3);
+  // The reference is the seed's q_d from the first tick on.
+  CHECK(max_abs_diff(run.joint_refs.front().q, seed_q_d()) < 1e-15);
+}
+
+TEST_CASE("6.1 PD without gravity settles with the error the model predicts") {
+  const ConfigRun run = run_rrp_config("pd_no_gravity", kDuration, false);
+  check_healthy(run);
+  const JointVector q_eq = no_gravity_equilibrium(seed_q_d(), seed_kp_6_1());
+  const JointState& last = run.states.back();
+  const JointVector error = seed_q_d() - last.q;
+  const JointVector predicted = seed_q_d() - q_eq;  // = Kp^-1 g(q_eq)
+  MESSAGE("steady-state error " << error.transpose() << ", predicted " << predicted.transpose());
+  // The offset is real (joint 1 carries ~25 N*m of gravity, 0.1 rad at 250
+  // N*m/rad; the prismatic axis is horizontal, so joint 3 has none) ...
+  CHECK(error[0] > 0.05);
+  CHECK(std::abs(error[2]) < 1e-6);
+  // ... and it is the model's: the arm is at rest after 5 s (|qdot| < 1e-6)
+  // and MuJoCo's gravity is the model's, so the remaining difference is the
+  // settling transient; 1e-6 rad is 1e-5 of the offset.
+  CHECK(last.qdot.cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(max_abs_diff(error, predicted) < 1e-6);
+}
+
+TEST_CASE("6.1 PD with constant g(q_d) converges to q_d") {
+  const ConfigRun run = run_rrp_config("pd_gravity_desired", kDuration, false);
+  check_healthy(run);
+  const JointState& last = run.states.back();
+  const double error = max_abs_diff(last.q, seed_q_d());
+  MESSAGE("final |q_d - q|_inf = " << error);
+  CHECK(error < 1e-3);
+  CHECK(last.qdot.cwiseAbs().maxCoeff() < 1e-3);
+  // The gravity term is the constant g(q_d): at the goal the controller
+  // outputs exactly g(q_d), the effort that holds the arm there.
+  const Model& model = rrp_model();
+  Data data(model);
+  const JointVector g_d = gravity(model, data, seed_q_d());
+  CHECK(max_abs_diff(run.requested.back().tau, g_d) < 1e-6);
+  CHECK(max_abs_diff(run.requested.front().tau,
+                     seed_kp_6_1().cwiseProduct(seed_q_d()) + g_d) < 1e-9);  // from q = 0
+}
