@@ -6,7 +6,9 @@
 # along world x, the prismatic joint at mid-range); q_d is a step at t = 0. MuJoCo simulates the
 # scene configs/models/rrp/rrp_scene.xml (1 ms steps); the controller's model is rrp.urdf (the
 # same robot). actuators.limits clamps the efforts to the model's limits (100, 50, 200): the
-# first few ms of the step saturate joints 1 and 2 (docs/experiments/rrp.md).
+# first 10 to 40 ms of the step saturate joints 1 and 2 (docs/experiments/rrp.md).
+# q_d's q3 = -0.3 m is the end of the prismatic joint's range (rrp.xml): q3's overshoot (9 mm
+# for the linear response, zeta = 0.74) is caught by MuJoCo's soft joint stop at 2 mm past it.
 # Run and plot (from the repository root):
 #   build/bin/ganglion run configs/rrp/pd_no_gravity.yaml --deterministic --duration 5
 #   build/bin/ganglion plot out/rrp/pd_no_gravity.csv

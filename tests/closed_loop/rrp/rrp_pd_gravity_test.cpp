@@ -98,3 +98,25 @@ TEST_CASE("6.1 PD with constant g(q_d) converges to q_d") {
   CHECK(max_abs_diff(run.requested.front().tau,
                      seed_kp_6_1().cwiseProduct(seed_q_d()) + g_d) < 1e-9);  // from q = 0
 }
+
+TEST_CASE("6.1 PD + gravity lags a moving q_d and settles when it stops (figure 8)") {
+  // pd_gravity_moving.yaml: the same law along sec. 6.2's via-point
+  // trajectory. Without the feed-forward B(q) qdd_d + C qdot_d, the error
+  // while moving is of the order of (B qdd_d) / KP: ~2 kg*m^2 * 2.7
+  // rad/s^2 / 250 N*m/rad ~ 2e-2 rad on joint 1, far above computed torque's
+  // 1e-4 (rrp_inverse_dynamics_test.cpp).
+  const ConfigRun run = run_rrp_config("pd_gravity_moving", 6.0, false);
+  REQUIRE_FALSE(run.status.faulted);
+  REQUIRE(run.states.size() == 6000);
+  CHECK(run.count_status(3) == 0);
+  CHECK(run.count_status(1) == 0);
+  JointVector max_error = JointVector::Zero(3);
+  for (std::size_t k = 0; k < run.states.size(); ++k) {
+    max_error = max_error.cwiseMax((run.joint_refs[k].q - run.states[k].q).cwiseAbs());
+  }
+  const double final_error = max_abs_diff(run.states.back().q, seed_via_points().back().q);
+  MESSAGE("max tracking error " << max_error.transpose() << ", final error " << final_error);
+  CHECK(max_error[0] > 1e-2);
+  CHECK(max_error[0] < 1e-1);
+  CHECK(final_error < 1e-3);
+}

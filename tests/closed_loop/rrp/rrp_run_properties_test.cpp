@@ -21,9 +21,13 @@ struct Experiment {
 
 const std::vector<Experiment>& experiments() {
   static const std::vector<Experiment> all = {
-      {"pd_gravity", 5.0, false},         {"pd_no_gravity", 5.0, false},
-      {"pd_gravity_desired", 5.0, false}, {"inverse_dynamics", 6.0, false},
-      {"opspace_pd_gravity", 5.0, true},  {"opspace_inverse_dynamics", 6.0, true},
+      {"pd_gravity", 5.0, false},
+      {"pd_no_gravity", 5.0, false},
+      {"pd_gravity_desired", 5.0, false},
+      {"pd_gravity_moving", 6.0, false},
+      {"inverse_dynamics", 6.0, false},
+      {"opspace_pd_gravity", 5.0, true},
+      {"opspace_inverse_dynamics", 6.0, true},
   };
   return all;
 }
