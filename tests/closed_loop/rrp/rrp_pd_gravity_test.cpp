@@ -69,16 +69,20 @@ TEST_CASE("6.1 PD without gravity settles with the error the model predicts") {
   const JointState& last = run.states.back();
   const JointVector error = seed_q_d() - last.q;
   const JointVector predicted = seed_q_d() - q_eq;  // = Kp^-1 g(q_eq)
-  MESSAGE("steady-state error " << error.transpose() << ", predicted " << predicted.transpose());
+  MESSAGE("steady-state error " << error.transpose() << ", predicted " << predicted.transpose()
+                                << ", difference " << max_abs_diff(error, predicted));
   // The offset is real (joint 1 carries ~25 N*m of gravity, 0.1 rad at 250
   // N*m/rad; the prismatic axis is horizontal, so joint 3 has none) ...
   CHECK(error[0] > 0.05);
   CHECK(std::abs(error[2]) < 1e-6);
   // ... and it is the model's: the arm is at rest after 5 s (|qdot| < 1e-6)
-  // and MuJoCo's gravity is the model's, so the remaining difference is the
-  // settling transient; 1e-6 rad is 1e-5 of the offset.
+  // and MuJoCo's gravity is the model's, so all that may remain is the tail
+  // of the transient, which decays roughly as exp(-KD t / 2B), slowest on
+  // joint 1 (KD / 2 B11 ~ 25 / (2 * 2 kg*m^2) ~ 6/s): ~1e-14 of the initial
+  // error at 5 s (measured: 2e-13); 1e-9 rad leaves a wide margin and is
+  // 1e-8 of the offset.
   CHECK(last.qdot.cwiseAbs().maxCoeff() < 1e-6);
-  CHECK(max_abs_diff(error, predicted) < 1e-6);
+  CHECK(max_abs_diff(error, predicted) < 1e-9);
 }
 
 TEST_CASE("6.1 PD with constant g(q_d) converges to q_d") {
