@@ -6,7 +6,7 @@
      from the base: z0 = world -y). In world coordinates it is the plane y = -0.5, normal +y,
      facing the robot. The end effector sits at z0 = l3 + d3 = 0.2 + q3; the tool's contact
      sphere (radius 0.02 m, centred on it) touches the plane from q3 = 0.28 m, inside the joint
-     range [0, 0.3]: the joint-space experiments (q3 <= 0.2) never reach it, and a force-control
+     range [-0.3, 0.3]: the joint-space experiments (q3 <= 0.2) never reach it, and a force-control
      config pushes into it by extending q3. Contact: solref 2 ms (the stiffest MuJoCo advises at
      1 ms steps), critically damped; solimp 0.99. A softer environment (the report's K) is a
      scene of its own that includes rrp.xml with another plane.
