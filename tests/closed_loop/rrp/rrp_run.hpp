@@ -100,11 +100,10 @@ struct ConfigRun {
   std::vector<CartesianCommand> task_refs;  ///< reference.reference (task-space configs)
   std::vector<Pose> poses;                  ///< fk.pose (task-space configs)
   std::vector<JointEffort> requested;       ///< controller.effort
-  std::vector<JointEffort> applied;         ///< limits.effort
   std::vector<std::int64_t> actuator;       ///< limits.status
   std::string csv;                          ///< the record section's file, bytes
 
-  /// Ticks in which actuators.limits clamped (status 1) or tripped (3).
+  /// Ticks with actuators.limits status `s` (1 clamped, 3 tripped).
   int count_status(std::int64_t s) const {
     int n = 0;
     for (std::int64_t a : actuator) n += a == s ? 1 : 0;
@@ -149,7 +148,6 @@ inline ConfigRun run_rrp_config(const std::string& name, double duration_s, bool
     constexpr std::size_t kCapacity = 1000;  // > one 0.25 s slice at 1 kHz
     auto states = graph->tap<JointState>("robot.state", kCapacity);
     auto requested = graph->tap<JointEffort>("controller.effort", kCapacity);
-    auto applied = graph->tap<JointEffort>("limits.effort", kCapacity);
     auto actuator = graph->tap<std::int64_t>("limits.status", kCapacity);
     std::shared_ptr<QueueChannel<JointCommand>> joint_refs;
     std::shared_ptr<QueueChannel<CartesianCommand>> task_refs;
@@ -181,7 +179,6 @@ inline ConfigRun run_rrp_config(const std::string& name, double duration_s, bool
       for (const auto& s : graph->services()) s->poll();
       detail::drain_into(*states, run.states);
       detail::drain_into(*requested, run.requested);
-      detail::drain_into(*applied, run.applied);
       detail::drain_into(*actuator, run.actuator);
       if (task_space) {
         detail::drain_into(*task_refs, run.task_refs);
