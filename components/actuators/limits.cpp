@@ -36,7 +36,7 @@ std::vector<ParamSpec> Limits::param_specs() {
       {"hold_kp", ParamType::real_vector, std::vector<double>{0.0}, 0.0, 1e9, "N*m/rad or N/m",
        "hold stiffness towards the trip position (1 entry for all joints, or n)"},
       {"hold_kd", ParamType::real_vector, std::vector<double>{5.0}, 0.0, 1e9, "N*m*s/rad or N*s/m",
-       "hold damping (1 entry for all joints, or n)"},
+       "hold damping (1 entry for all joints, or n); stable only for hold_kd * period < 2 M_ii"},
       {"command_timeout", ParamType::real, 0.05, 0.0, 1e6, "s",
        "trip when the command is older than this (0: never)"},
   };

@@ -38,6 +38,11 @@ enum class ActuatorStatus : std::int64_t {
 ///
 /// with q_trip the last valid measured position before the trip, g(q) from
 /// the `model` (zero without a model), and the measured state of each tick.
+/// The hold is applied once per tick, so its damping is explicit: on a joint
+/// of inertia M_ii (kg*m^2) at period dt it is stable only for
+/// hold_kd * dt < 2 M_ii, and well behaved for hold_kd * dt << M_ii. A light
+/// wrist or finger joint needs a small gain of its own (configs/panda/*.yaml
+/// choose kp = wn^2 M_ii, kd = 2 wn M_ii per joint, wn = 20 rad/s).
 /// Without a valid state this tick (none connected, or the state itself is
 /// bad) the hold is clamp(g(q_trip)), or zero effort if no valid state was
 /// ever seen. The same hold effort is published while waiting for the
