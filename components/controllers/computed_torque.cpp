@@ -43,12 +43,7 @@ UpdateStatus ComputedTorque::update(const Tick&) noexcept {
   out.tau = rnea(model_, *data_, s.q, s.qdot, a_);
   if (friction_) out.tau += joint_friction(model_, *data_, s.qdot);
   out.tau += r.effort;
-  if (!out.tau.allFinite()) {
-    fault("computed effort is not finite");
-    return UpdateStatus::fault;
-  }
-  effort.commit();
-  return UpdateStatus::ok;
+  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components

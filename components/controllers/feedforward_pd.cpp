@@ -41,12 +41,7 @@ UpdateStatus FeedforwardPd::update(const Tick&) noexcept {
   out.tau = rnea(model_, *data_, r.q, r.qdot, r.qddot);
   if (friction_) out.tau += joint_friction(model_, *data_, r.qdot);
   out.tau += kp_.cwiseProduct(r.q - s.q) + kd_.cwiseProduct(r.qdot - s.qdot) + r.effort;
-  if (!out.tau.allFinite()) {
-    fault("computed effort is not finite");
-    return UpdateStatus::fault;
-  }
-  effort.commit();
-  return UpdateStatus::ok;
+  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components

@@ -80,4 +80,13 @@ bool JointSetpoint::read(Component& owner, const Input<JointState>& state,
   return true;
 }
 
+UpdateStatus publish_effort(Component& owner, Output<JointEffort>& effort) noexcept {
+  if (!effort.value().tau.allFinite()) {
+    owner.fault("computed effort is not finite");
+    return UpdateStatus::fault;
+  }
+  effort.commit();
+  return UpdateStatus::ok;
+}
+
 }  // namespace ganglion::components

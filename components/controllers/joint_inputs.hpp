@@ -30,6 +30,11 @@ JointVector joint_gains(const Params& params, const std::string& name, int n,
 /// The parameter spec of `model`, shared by every model-based component.
 ParamSpec model_param_spec();
 
+/// The end of every controller's tick: publishes the effort written into
+/// `effort.value()` if it is finite, else faults `owner` ("computed effort is
+/// not finite") and publishes nothing. Returns the tick's status.
+UpdateStatus publish_effort(Component& owner, Output<JointEffort>& effort) noexcept;
+
 /// The set-point a joint controller tracks this tick, and the check of its
 /// inputs. Real-time safe.
 class JointSetpoint {

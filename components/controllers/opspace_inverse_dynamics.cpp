@@ -101,12 +101,7 @@ UpdateStatus OpspaceInverseDynamics::update(const Tick&) noexcept {
   out.tau.noalias() = os_.J.transpose() * force_;
   out.tau.noalias() += os_.P * tau0_;
   if (friction_) out.tau += joint_friction(model_, *data_, s.qdot);
-  if (!out.tau.allFinite()) {
-    fault("computed effort is not finite");
-    return UpdateStatus::fault;
-  }
-  effort.commit();
-  return UpdateStatus::ok;
+  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components

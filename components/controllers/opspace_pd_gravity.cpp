@@ -68,12 +68,7 @@ UpdateStatus OpspacePdGravity::update(const Tick&) noexcept {
   out.tau.noalias() = J.transpose() * force_;
   out.tau += gravity(model_, *data_, s.q);
   if (null_damping_ > 0.0) out.tau.noalias() -= null_damping_ * (os_.P * s.qdot);
-  if (!out.tau.allFinite()) {
-    fault("computed effort is not finite");
-    return UpdateStatus::fault;
-  }
-  effort.commit();
-  return UpdateStatus::ok;
+  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components

@@ -58,12 +58,7 @@ UpdateStatus PdGravity::update(const Tick&) noexcept {
     case GravityTerm::kOff:
       break;
   }
-  if (!out.tau.allFinite()) {
-    fault("computed effort is not finite");
-    return UpdateStatus::fault;
-  }
-  effort.commit();
-  return UpdateStatus::ok;
+  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components

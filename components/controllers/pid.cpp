@@ -70,12 +70,7 @@ UpdateStatus Pid::update(const Tick& tick) noexcept {
     if (!winding_up) z_[i] = std::clamp(z, -limit_[i], limit_[i]);
     out.tau[i] = std::clamp(pd + z_[i], -limit_[i], limit_[i]);
   }
-  if (!out.tau.allFinite()) {
-    fault("computed effort is not finite");
-    return UpdateStatus::fault;
-  }
-  effort.commit();
-  return UpdateStatus::ok;
+  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components
