@@ -1,0 +1,26 @@
+# The DDS bridge over Cyclone DDS: the only place (with idl/ and the monitor)
+# that includes Cyclone. A static library the tests and `ganglion monitor`
+# link, and the ganglion_dds plugin that exports the `dds` service.
+add_subdirectory(${PROJECT_SOURCE_DIR}/idl ${PROJECT_BINARY_DIR}/idl)
+find_package(yaml-cpp REQUIRED)
+
+add_library(ganglion_dds_bridge STATIC messages.cpp bridge_config.cpp bridge.cpp)
+add_library(ganglion::dds_bridge ALIAS ganglion_dds_bridge)
+target_include_directories(ganglion_dds_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ganglion_dds_bridge PUBLIC ganglion::runtime ganglion::robotics ganglion::idl
+  yaml-cpp Threads::Threads)
+set_target_properties(ganglion_dds_bridge PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+ganglion_strict_warnings(ganglion_dds_bridge)
+
+# `ganglion monitor`: discovery, echo and live status (linked into the CLI).
+add_library(ganglion_dds_monitor STATIC monitor.cpp)
+add_library(ganglion::dds_monitor ALIAS ganglion_dds_monitor)
+target_include_directories(ganglion_dds_monitor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ganglion_dds_monitor PUBLIC ganglion_dds_bridge)
+ganglion_strict_warnings(ganglion_dds_monitor)
+
+# Services in plugins arrive with runtime ABI 2 (PluginDescriptor::services).
+file(STRINGS ${PROJECT_SOURCE_DIR}/core/runtime/plugin.hpp _services REGEX "ServiceType> services")
+if(_services)
+  ganglion_add_plugin(ganglion_dds SOURCES plugin.cpp LIBS ganglion_dds_bridge)
+endif()
