@@ -1,5 +1,7 @@
 #include "controllers/pd.hpp"
 
+#include <cmath>
+
 #include "runtime/errors.hpp"
 
 namespace ganglion::components {
@@ -10,6 +12,8 @@ std::vector<ParamSpec> Pd::param_specs() {
        "proportional gain per joint; its length sets n"},
       {"kd", ParamType::real_vector, std::nullopt, 0.0, 1e9, "N*m*s/rad or N*s/m",
        "derivative gain per joint (n entries)"},
+      {"reference_timeout", ParamType::real, 0.0, 0.0, 1e6, "s",
+       "hold position when the reference is older than this (0: never)"},
   };
 }
 
@@ -24,13 +28,14 @@ void Pd::on_configure(const Params& params) {
   kp_ = Eigen::Map<const Eigen::VectorXd>(kp.data(), n);
   kd_ = Eigen::Map<const Eigen::VectorXd>(kd.data(), n);
   hold_q_.setZero(n);
+  timeout_ns_ = static_cast<std::int64_t>(std::llround(params.real("reference_timeout") * 1e9));
 }
 
 void Pd::on_activate() {
   holding_ = false;
 }
 
-UpdateStatus Pd::update(const Tick&) noexcept {
+UpdateStatus Pd::update(const Tick& tick) noexcept {
   if (!state.has_value()) return UpdateStatus::ok;  // nothing measured yet
   const JointState& s = state.value();
   const int n = static_cast<int>(kp_.size());
@@ -39,7 +44,10 @@ UpdateStatus Pd::update(const Tick&) noexcept {
     return UpdateStatus::fault;
   }
   JointEffort& out = effort.value();
-  if (reference.has_value()) {
+  const bool stale =
+      timeout_ns_ > 0 && tick.time_ns - reference.sample().stamp_ns > timeout_ns_;
+  if (reference.has_value() && !stale) {
+    holding_ = false;
     const JointCommand& r = reference.value();
     if (r.size() != n) {
       fault("reference has the wrong number of joints");

@@ -12,7 +12,10 @@ namespace ganglion::components {
 
 /// tau = Kp (q_ref - q) + Kd (qdot_ref - qdot) + tau_ff, with diagonal gains.
 /// Until a reference arrives, holds the first measured position (zero
-/// velocity reference). A state or reference of the wrong size, or a
+/// velocity reference). With reference_timeout > 0, a reference older than
+/// that (by its sample stamp: an external source that fell silent) is
+/// stale: the controller holds the position measured when it went stale,
+/// until a newer reference arrives. A state or reference of the wrong size, or a
 /// non-finite one, is a fault; the controller then stops publishing and the
 /// actuator downstream sees a stale effort.
 class Pd final : public Component {
@@ -35,8 +38,9 @@ class Pd final : public Component {
  private:
   JointVector kp_;      // proportional gains (n), N*m/rad or N/m
   JointVector kd_;      // derivative gains (n), N*m*s/rad or N*s/m
-  JointVector hold_q_;  // position held until a reference arrives (n)
+  JointVector hold_q_;  // position held until a (fresh) reference arrives (n)
   bool holding_ = false;
+  std::int64_t timeout_ns_ = 0;  // reference_timeout, ns (0: a reference never goes stale)
 };
 
 }  // namespace ganglion::components

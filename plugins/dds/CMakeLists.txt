@@ -24,3 +24,8 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/core/runtime/plugin.hpp _services REGEX "Serv
 if(_services)
   ganglion_add_plugin(ganglion_dds SOURCES plugin.cpp LIBS ganglion_dds_bridge)
 endif()
+
+# A second process for the DDS tests and benchmark (not installed).
+add_executable(ganglion-dds-peer peer.cpp)
+target_link_libraries(ganglion-dds-peer PRIVATE ganglion::idl)
+ganglion_strict_warnings(ganglion-dds-peer)

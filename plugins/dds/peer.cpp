@@ -1,0 +1,137 @@
+// ganglion-dds-peer: a second process for the DDS tests and the benchmark.
+//
+//   ganglion-dds-peer receive DOMAIN TOPIC COUNT TIMEOUT_S
+//       Reads sensor_msgs JointState samples (reliable, keep-last 1000) until
+//       COUNT arrived or TIMEOUT_S passed; prints "ready" once created, then
+//       per sample "<header stamp ns> <receive time ns, CLOCK_REALTIME>",
+//       then "done <count>". Exit 0 if COUNT arrived.
+//   ganglion-dds-peer send DOMAIN TOPIC RATE_HZ REPEAT POSITIONS...
+//       Waits (up to 10 s) for a matching reader, prints "matched <n>", then
+//       sends each POSITIONS ("q1,q2,..."; "nan" allowed) REPEAT times at
+//       RATE_HZ as a JointState (positions only). Exit 0 if a reader matched,
+//       3 if none did (the samples are sent anyway).
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sensor_msgs.h"
+
+namespace {
+
+std::int64_t wall_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+dds_entity_t topic_of(dds_entity_t pp, const char* name) {
+  const dds_entity_t t =
+      dds_create_topic(pp, &sensor_msgs_msg_dds__JointState__desc, name, nullptr, nullptr);
+  if (t < 0) {
+    std::fprintf(stderr, "cannot create topic %s: %s\n", name, dds_strretcode(t));
+    std::exit(2);
+  }
+  return t;
+}
+
+int receive(dds_entity_t pp, const char* name, long count, double timeout) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1000);
+  const dds_entity_t reader = dds_create_reader(pp, topic_of(pp, name), qos, nullptr);
+  dds_delete_qos(qos);
+  const dds_entity_t ws = dds_create_waitset(pp);
+  dds_waitset_attach(ws, dds_create_readcondition(reader, DDS_ANY_STATE), 0);
+  std::printf("ready\n");
+  std::fflush(stdout);
+  std::vector<std::pair<std::int64_t, std::int64_t>> seen;
+  seen.reserve(static_cast<std::size_t>(count));
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  while (static_cast<long>(seen.size()) < count && std::chrono::steady_clock::now() < end) {
+    dds_waitset_wait(ws, nullptr, 0, DDS_MSECS(50));
+    void* samples[64] = {};
+    dds_sample_info_t infos[64];
+    const dds_return_t n = dds_take(reader, samples, infos, 64, 64);
+    const std::int64_t now = wall_ns();
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      const auto* m = static_cast<const sensor_msgs_msg_dds__JointState_*>(samples[i]);
+      const std::int64_t stamp =
+          static_cast<std::int64_t>(m->header.stamp.sec) * 1'000'000'000 + m->header.stamp.nanosec;
+      if (static_cast<long>(seen.size()) < count) seen.emplace_back(stamp, now);
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+  }
+  for (const auto& [stamp, recv] : seen) std::printf("%lld %lld\n", static_cast<long long>(stamp),
+                                                     static_cast<long long>(recv));
+  std::printf("done %zu\n", seen.size());
+  return static_cast<long>(seen.size()) == count ? 0 : 1;
+}
+
+int send(dds_entity_t pp, const char* name, double rate, long repeat,
+         const std::vector<std::string>& sets) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 100);
+  const dds_entity_t writer = dds_create_writer(pp, topic_of(pp, name), qos, nullptr);
+  dds_delete_qos(qos);
+  dds_publication_matched_status_t st{};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline) {
+    dds_get_publication_matched_status(writer, &st);
+    if (st.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::printf("matched %u\n", st.current_count);
+  std::fflush(stdout);
+  for (const std::string& set : sets) {
+    std::vector<double> q;
+    for (std::size_t pos = 0; pos <= set.size();) {
+      const std::size_t comma = std::min(set.find(',', pos), set.size());
+      q.push_back(std::strtod(set.substr(pos, comma - pos).c_str(), nullptr));
+      pos = comma + 1;
+    }
+    for (long r = 0; r < repeat; ++r) {
+      sensor_msgs_msg_dds__JointState_ m{};
+      m.header.stamp.sec = static_cast<std::int32_t>(wall_ns() / 1'000'000'000);
+      m.header.frame_id = const_cast<char*>("");
+      m.position._buffer = q.data();
+      m.position._length = m.position._maximum = static_cast<std::uint32_t>(q.size());
+      dds_write(writer, &m);
+      std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate));
+    }
+  }
+  dds_wait_for_acks(writer, DDS_SECS(2));
+  return st.current_count > 0 ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 6) {
+    std::fprintf(stderr, "usage: %s receive DOMAIN TOPIC COUNT TIMEOUT_S\n"
+                         "       %s send DOMAIN TOPIC RATE_HZ REPEAT POSITIONS...\n",
+                 argv[0], argv[0]);
+    return 2;
+  }
+  const std::string mode = argv[1];
+  const dds_entity_t pp = dds_create_participant(std::atoi(argv[2]), nullptr, nullptr);
+  if (pp < 0) {
+    std::fprintf(stderr, "cannot create a participant: %s\n", dds_strretcode(pp));
+    return 2;
+  }
+  int rc = 2;
+  if (mode == "receive") {
+    rc = receive(pp, argv[3], std::atol(argv[4]), std::atof(argv[5]));
+  } else if (mode == "send" && argc >= 7) {
+    rc = send(pp, argv[3], std::atof(argv[4]), std::atol(argv[5]),
+              std::vector<std::string>(argv + 6, argv + argc));
+  }
+  dds_delete(pp);
+  return rc;
+}

@@ -1,0 +1,25 @@
+# DDS bridge suites (label dds). The ones that talk DDS run on the loopback
+# configuration only (CYCLONEDDS_URI set here), on a domain of their own.
+set(_loopback "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml")
+
+ganglion_add_test(NAME dds_messages_test SOURCES messages_test.cpp
+  LIBS ganglion::dds_bridge LABELS dds)
+
+ganglion_add_test(NAME dds_bridge_config_test SOURCES bridge_config_test.cpp
+  LIBS ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components
+  LABELS dds)
+target_compile_definitions(dds_bridge_config_test PRIVATE
+  GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
+
+ganglion_add_test(NAME dds_bridge_test SOURCES bridge_test.cpp
+  LIBS ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components
+  LABELS dds)
+add_dependencies(dds_bridge_test ganglion-dds-peer)
+target_compile_definitions(dds_bridge_test PRIVATE
+  GANGLION_DDS_PEER="$<TARGET_FILE:ganglion-dds-peer>")
+
+ganglion_add_test(NAME dds_stale_reference_test SOURCES stale_reference_test.cpp
+  LIBS ganglion::sim_components ganglion::controllers_components LABELS dds)
+
+set_tests_properties(dds_bridge_config_test dds_bridge_test PROPERTIES
+  ENVIRONMENT "${_loopback}" TIMEOUT 120 RUN_SERIAL TRUE)

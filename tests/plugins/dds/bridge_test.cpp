@@ -1,0 +1,212 @@
+// The bridge against another process on loopback DDS (CYCLONEDDS_URI is the
+// loopback configuration; each run uses a domain of its own, from its pid).
+// The other process is ganglion-dds-peer.
+#include <doctest/doctest.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+#include "bridge.hpp"
+#include "dds_test_graph.hpp"
+
+using namespace ganglion;
+using namespace ganglion::dds;
+
+namespace {
+
+int test_domain() { return 10 + static_cast<int>(getpid() % 200); }
+
+std::unique_ptr<Bridge> make(const std::string& body) {
+  const std::string text =
+      "domain: " + std::to_string(test_domain()) + "\nnamespace: test\n" + body;
+  return std::make_unique<Bridge>(parse_bridge_config(YAML::Load(text), "test.yaml", "."));
+}
+
+/// A child process whose stdout is read line by line.
+class Peer {
+ public:
+  explicit Peer(const std::string& args) {
+    const std::string cmd =
+        std::string(GANGLION_DDS_PEER) + " " + args + " 2>&1";
+    pipe_ = popen(cmd.c_str(), "r");
+    REQUIRE(pipe_ != nullptr);
+  }
+  ~Peer() { close(); }
+  /// The next line (without newline), or "" at the end.
+  std::string line() {
+    char buf[256];
+    if (std::fgets(buf, sizeof buf, pipe_) == nullptr) return "";
+    std::string s(buf);
+    if (!s.empty() && s.back() == '\n') s.pop_back();
+    return s;
+  }
+  /// Waits for the exit; returns the exit status.
+  int close() {
+    if (pipe_ == nullptr) return status_;
+    while (!line().empty()) {
+    }
+    status_ = WEXITSTATUS(pclose(pipe_));
+    pipe_ = nullptr;
+    return status_;
+  }
+
+ private:
+  std::FILE* pipe_ = nullptr;
+  int status_ = -1;
+};
+
+/// The graph, its bridge and a real-time run of both.
+struct Run {
+  test::PlantGraph plant;
+  std::unique_ptr<Bridge> bridge;
+  RealtimeOptions options;
+  std::unique_ptr<RealtimeExecutor> exec;
+  std::unique_ptr<test::RealtimeView> view;
+
+  Run(int joints, const std::string& section, double reference_timeout = 0.0)
+      : plant(joints, reference_timeout), bridge(make(section)) {
+    bridge->attach(plant.graph);
+    plant.graph.finalize();
+    options.lock_memory = false;
+    options.cpu_dma_latency_us = -1;
+    exec = std::make_unique<RealtimeExecutor>(plant.graph, options);
+    view = std::make_unique<test::RealtimeView>(plant.graph, *exec);
+  }
+  void start() {
+    exec->start();
+    bridge->start(*view);
+  }
+  void stop() {
+    exec->stop();
+    bridge->stop();
+  }
+  double q0() const { return plant.plant->state.sample().value.q[0]; }
+};
+
+void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+std::string topic(const std::string& name) { return "rt/test/" + name; }
+
+std::string peer_send(const std::string& name, double rate, int repeat, const std::string& sets) {
+  return "send " + std::to_string(test_domain()) + " " + topic(name) + " " + std::to_string(rate) +
+         " " + std::to_string(repeat) + " " + sets;
+}
+
+const char* kSetpoint =
+    "subscribe:\n"
+    "  - {topic: setpoint, port: pd.reference, depth: 20, timeout: 0.5,\n"
+    "     limits: {q_min: [-1], q_max: [1]}}\n";
+
+}  // namespace
+
+TEST_CASE("another process receives every 1 kHz JointState sample, in tick order") {
+  Run run(7, "publish: [{port: plant.state, topic: joint_states, depth: 200}]\n");
+  constexpr int kCount = 1500;
+  Peer peer("receive " + std::to_string(test_domain()) + " " + topic("joint_states") + " " +
+            std::to_string(kCount) + " 20");
+  REQUIRE(peer.line() == "ready");
+  run.start();
+  std::vector<std::int64_t> stamps;
+  for (std::string l = peer.line(); !l.empty() && l.rfind("done", 0) != 0; l = peer.line()) {
+    std::istringstream in(l);
+    std::int64_t stamp = 0, received = 0;
+    in >> stamp >> received;
+    stamps.push_back(stamp);
+  }
+  const int status = peer.close();
+  run.stop();
+  CHECK(status == 0);
+  REQUIRE(stamps.size() == static_cast<std::size_t>(kCount));
+  // Header stamps are release times: consecutive ticks are exactly 1 ms apart.
+  // A gap is allowed only where the executor skipped releases (an overrun),
+  // so every missing sample must be one the graph never produced.
+  std::uint64_t missing = 0;
+  for (std::size_t i = 1; i < stamps.size(); ++i) {
+    const std::int64_t d = stamps[i] - stamps[i - 1];
+    REQUIRE(d > 0);
+    REQUIRE(d % 1'000'000 == 0);
+    missing += static_cast<std::uint64_t>(d / 1'000'000 - 1);
+  }
+  const std::uint64_t skipped = run.exec->statistics()[0]->skipped_releases.load();
+  CHECK(missing <= skipped);
+  CHECK(run.bridge->dropped(0) == 0);
+  MESSAGE("samples received " << stamps.size() << ", missing " << missing << ", skipped releases "
+                              << skipped);
+}
+
+TEST_CASE("a setpoint from another process moves the simulated joint") {
+  Run run(1, kSetpoint);
+  run.start();
+  sleep_s(0.2);
+  CHECK(run.q0() == 0.0);  // held: no reference yet
+  Peer peer(peer_send("setpoint", 50, 25, "0.5"));
+  CHECK(peer.line() == "matched 1");
+  CHECK(peer.close() == 0);
+  sleep_s(0.8);  // critically damped, w = 10 rad/s: within 1e-3 after 0.8 s
+  run.stop();
+  const InboundCounters& c = run.bridge->inbound(0);
+  CHECK(c.accepted.load() == 25);
+  CHECK(c.rejected.load() == 0);
+  CHECK(run.plant.pd->reference.value().q[0] == 0.5);
+  CHECK(run.q0() == doctest::Approx(0.5).epsilon(0.01));
+}
+
+TEST_CASE("out-of-range, NaN and wrongly sized setpoints are refused, counted, never delivered") {
+  Run run(1, kSetpoint);
+  run.start();
+  Peer peer(peer_send("setpoint", 100, 1, "5.0 nan -1.5 0.1,0.2 inf"));
+  CHECK(peer.line() == "matched 1");
+  CHECK(peer.close() == 0);
+  sleep_s(0.3);
+  run.stop();
+  const InboundCounters& c = run.bridge->inbound(0);
+  CHECK(c.accepted.load() == 0);
+  CHECK(c.rejected.load() == 5);
+  CHECK(c.by_reason[static_cast<int>(Rejection::position_limit)].load() == 2);
+  CHECK(c.by_reason[static_cast<int>(Rejection::non_finite)].load() == 2);
+  CHECK(c.by_reason[static_cast<int>(Rejection::dimension)].load() == 1);
+  CHECK_FALSE(run.plant.pd->reference.has_value());
+  CHECK(run.q0() == 0.0);  // never moved: the controller held its first position
+  const auto lines = run.bridge->report();
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0] == "dds: rt/test/setpoint: 5 samples rejected (2 non-finite value, 1 wrong "
+                    "number of joints, 2 position outside limits)");
+}
+
+TEST_CASE("a topic the config does not enable reaches nothing") {
+  Run run(1, kSetpoint);
+  run.start();
+  // The same type on a topic nobody subscribes to: no reader matches.
+  Peer peer(peer_send("other", 50, 5, "0.5"));
+  CHECK(peer.line() == "matched 0");
+  CHECK(peer.close() == 3);
+  run.stop();
+  CHECK(run.bridge->inbound(0).accepted.load() == 0);
+  CHECK_FALSE(run.plant.pd->reference.has_value());
+  CHECK(run.q0() == 0.0);
+}
+
+TEST_CASE("with no peer at all the graph runs undisturbed and status is published") {
+  Run run(7,
+          "publish: [{port: plant.state, topic: joint_states}, {port: pd.effort, topic: effort, "
+          "rate_hz: 100}]\nstatus: {rate_hz: 20}\n");
+  run.start();
+  sleep_s(1.0);
+  run.stop();
+  CHECK(run.exec->stop_reason() == "");
+  const GroupStatistics& g = *run.exec->statistics()[0];
+  CHECK(g.ticks.load() >= 900);
+  for (const Component* c : run.plant.graph.components()) CHECK(c->state() == State::inactive);
+  // Every tick's state went out (nobody listening does not block a writer),
+  // the effort at most 100 per second.
+  CHECK(run.bridge->published(0) == run.plant.plant->state.writes());
+  CHECK(run.bridge->dropped(0) == 0);
+  CHECK(run.bridge->published(1) <= 101);
+  CHECK(run.bridge->published(1) >= 90);
+  CHECK(run.bridge->status_published() >= 15);
+  CHECK(run.bridge->report().empty());
+}
