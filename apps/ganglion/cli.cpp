@@ -16,6 +16,7 @@
 #include <memory>
 #include <thread>
 
+#include "monitor.hpp"
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/graph_builder.hpp"
@@ -42,6 +43,7 @@ const char* kUsage =
     "  check FILE   validate a graph without running it\n"
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
+    "  monitor ...  watch a DDS domain: list, echo TOPIC, status (see 'ganglion monitor --help')\n"
     "\n"
     "'ganglion <command> --help' describes a command's options.\n";
 
@@ -377,6 +379,7 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     if (command == "check") return cmd_check(args, out);
     if (command == "list") return cmd_list(args, out, err);
     if (command == "graph") return cmd_graph(args, out);
+    if (command == "monitor") return dds::monitor_main(args, out, err);
     err << "ganglion: unknown command '" << command << "'\n" << kUsage;
     return kUsageError;
   } catch (const UsageError& e) {

@@ -243,8 +243,12 @@ std::int64_t Bridge::header_stamp(std::int64_t run_ns) const { return run_ns + e
 
 void Bridge::attach(Graph& graph) {
   graph_ = &graph;
-  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config_.domain), nullptr,
+  // Named so that `ganglion monitor list` can tell which graph a participant is.
+  dds_qos_t* named = dds_create_qos();
+  dds_qset_entity_name(named, ("ganglion " + config_.topic_name("")).c_str());
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config_.domain), named,
                                         nullptr);
+  dds_delete_qos(named);
   check(participant_, "cannot create a participant on domain " + std::to_string(config_.domain) +
                           " (check CYCLONEDDS_URI)");
   auto stamp = [](const Bridge& b, std::int64_t ns) { return b.header_stamp(ns); };

@@ -12,7 +12,7 @@ target_compile_definitions(dds_bridge_config_test PRIVATE
   GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
 
 ganglion_add_test(NAME dds_bridge_test SOURCES bridge_test.cpp
-  LIBS ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components
+  LIBS ganglion::dds_bridge ganglion::dds_monitor ganglion::sim_components ganglion::controllers_components
   LABELS dds)
 add_dependencies(dds_bridge_test ganglion-dds-peer)
 target_compile_definitions(dds_bridge_test PRIVATE

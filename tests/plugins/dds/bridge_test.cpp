@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "bridge.hpp"
+#include "monitor.hpp"
 #include "dds_test_graph.hpp"
 
 using namespace ganglion;
@@ -209,4 +210,39 @@ TEST_CASE("with no peer at all the graph runs undisturbed and status is publishe
   CHECK(run.bridge->published(1) >= 90);
   CHECK(run.bridge->status_published() >= 15);
   CHECK(run.bridge->report().empty());
+}
+
+TEST_CASE("ganglion monitor lists, echoes and shows the status of a running graph") {
+  Run run(2,
+          "publish: [{port: plant.state, topic: joint_states, rate_hz: 50}]\n"
+          "status: {rate_hz: 10}\n");
+  run.start();
+  const std::string domain = std::to_string(test_domain());
+  std::ostringstream list, echo, status, err;
+  CHECK(monitor_main({"list", "--domain", domain, "--wait", "1.5"}, list, err) == 0);
+  CHECK(monitor_main({"echo", "rt/test/joint_states", "--domain", domain, "--count", "3"}, echo,
+                     err) == 0);
+  CHECK(monitor_main({"status", "--namespace", "test", "--domain", domain, "--once", "--duration",
+                      "5"},
+                     status, err) == 0);
+  run.stop();
+  MESSAGE(list.str() << echo.str() << status.str() << err.str());
+  CHECK(list.str().find("rt/test/joint_states") != std::string::npos);
+  CHECK(list.str().find("sensor_msgs::msg::dds_::JointState_") != std::string::npos);
+  CHECK(list.str().find("rt/test/ganglion/status") != std::string::npos);
+  CHECK(list.str().find("ganglion_msgs::msg::dds_::GraphDescription_") != std::string::npos);
+  std::istringstream lines(echo.str());
+  int n = 0;
+  for (std::string l; std::getline(lines, l);) {
+    CHECK(l.find("name: [joint_1, joint_2] position: [") != std::string::npos);
+    ++n;
+  }
+  CHECK(n == 3);
+  CHECK(status.str().find("plant") != std::string::npos);
+  CHECK(status.str().find("sim.point_mass") != std::string::npos);
+  CHECK(status.str().find("active") != std::string::npos);
+  CHECK(status.str().find("control") != std::string::npos);  // the rate group's statistics
+  std::ostringstream usage;
+  CHECK(monitor_main({"echo"}, usage, usage) == 2);
+  CHECK(usage.str().find("echo needs a TOPIC") != std::string::npos);
 }
