@@ -19,11 +19,7 @@ target_include_directories(ganglion_dds_monitor PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(ganglion_dds_monitor PUBLIC ganglion_dds_bridge)
 ganglion_strict_warnings(ganglion_dds_monitor)
 
-# Services in plugins arrive with runtime ABI 2 (PluginDescriptor::services).
-file(STRINGS ${PROJECT_SOURCE_DIR}/core/runtime/plugin.hpp _services REGEX "ServiceType> services")
-if(_services)
-  ganglion_add_plugin(ganglion_dds SOURCES plugin.cpp LIBS ganglion_dds_bridge)
-endif()
+ganglion_add_plugin(ganglion_dds SOURCES plugin.cpp LIBS ganglion_dds_bridge)
 
 # A second process for the DDS tests and benchmark (not installed).
 add_executable(ganglion-dds-peer peer.cpp)

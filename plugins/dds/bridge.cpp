@@ -97,6 +97,8 @@ class Outbound {
   /// Drains the tap and writes the samples the rate allows (bridge thread).
   virtual void service(const Bridge& bridge) noexcept = 0;
   virtual std::uint64_t dropped() const noexcept = 0;
+  /// Creates the topic and writer (start time).
+  virtual void open(dds_entity_t participant) = 0;
   std::atomic<std::uint64_t> published{0};
   std::atomic<std::uint64_t> write_errors{0};
   std::string topic;
@@ -106,8 +108,8 @@ template <class T>
 class TypedOutbound final : public Outbound {
  public:
   TypedOutbound(const PublishSpec& spec, const BridgeConfig& config, Graph& graph,
-                dds_entity_t participant, std::int64_t (*stamp)(const Bridge&, std::int64_t))
-      : message_(spec.joints, spec.frame_id), stamp_(stamp) {
+                std::int64_t (*stamp)(const Bridge&, std::int64_t))
+      : message_(spec.joints, spec.frame_id), stamp_(stamp), qos_(spec.qos) {
     topic = config.topic_name(spec.topic);
     if (spec.rate_hz > 0) period_ns_ = std::llround(1e9 / spec.rate_hz);
     // Room for half a second of the writer's group (the bridge drains every poll).
@@ -118,7 +120,10 @@ class TypedOutbound final : public Outbound {
     }
     const auto capacity = static_cast<std::size_t>(std::ceil(group_hz * 0.5)) + 64;
     tap_ = graph.tap<T>(spec.port, capacity);
-    writer_ = make_writer(participant, MessageOf<T>::descriptor(), topic, spec.qos);
+  }
+
+  void open(dds_entity_t participant) override {
+    writer_ = make_writer(participant, MessageOf<T>::descriptor(), topic, qos_);
   }
 
   void service(const Bridge& bridge) noexcept override {
@@ -143,6 +148,7 @@ class TypedOutbound final : public Outbound {
   OutboundMessage<T> message_;
   Sample<T> sample_;
   std::int64_t (*stamp_)(const Bridge&, std::int64_t);
+  TopicQos qos_;
   dds_entity_t writer_ = 0;
   std::int64_t period_ns_ = 0;
   std::int64_t last_ns_ = kNever;
@@ -156,6 +162,8 @@ class Inbound {
   /// Takes every received sample, checks it, delivers the accepted ones
   /// stamped `now_ns` (bridge thread).
   virtual void take(std::int64_t now_ns) noexcept = 0;
+  /// Creates the topic, reader and read condition (start time).
+  virtual void open(dds_entity_t participant) = 0;
   dds_entity_t reader = 0;
   dds_entity_t condition = 0;
   std::string topic;
@@ -168,9 +176,8 @@ class TypedInbound final : public Inbound {
  public:
   using Message = typename MessageOf<T>::type;
 
-  TypedInbound(const SubscribeSpec& spec, const BridgeConfig& config, Graph& graph,
-               dds_entity_t participant)
-      : bounds_(spec.bounds) {
+  TypedInbound(const SubscribeSpec& spec, const BridgeConfig& config, Graph& graph)
+      : bounds_(spec.bounds), qos_(spec.qos) {
     topic = config.topic_name(spec.topic);
     timeout = spec.timeout;
     if constexpr (kIsJointType<T>) {
@@ -181,7 +188,10 @@ class TypedInbound final : public Inbound {
       }
     }
     feed_ = graph.feed<T>(spec.port);
-    reader = make_reader(participant, MessageOf<T>::descriptor(), topic, spec.qos);
+  }
+
+  void open(dds_entity_t participant) override {
+    reader = make_reader(participant, MessageOf<T>::descriptor(), topic, qos_);
     condition = dds_create_readcondition(reader, DDS_ANY_STATE);
     check(condition, "cannot create a read condition for '" + topic + "'");
   }
@@ -221,6 +231,7 @@ class TypedInbound final : public Inbound {
   }
 
   JointBounds bounds_;
+  TopicQos qos_;
   std::shared_ptr<LatestChannel<T>> feed_;
   T value_{};
   std::uint64_t seq_ = 0;
@@ -243,20 +254,11 @@ std::int64_t Bridge::header_stamp(std::int64_t run_ns) const { return run_ns + e
 
 void Bridge::attach(Graph& graph) {
   graph_ = &graph;
-  // Named so that `ganglion monitor list` can tell which graph a participant is.
-  dds_qos_t* named = dds_create_qos();
-  dds_qset_entity_name(named, ("ganglion " + config_.topic_name("")).c_str());
-  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config_.domain), named,
-                                        nullptr);
-  dds_delete_qos(named);
-  check(participant_, "cannot create a participant on domain " + std::to_string(config_.domain) +
-                          " (check CYCLONEDDS_URI)");
   auto stamp = [](const Bridge& b, std::int64_t ns) { return b.header_stamp(ns); };
   for (const PublishSpec& p : config_.publish) {
     const PortBase& port = find_port(graph, p.port, PortDirection::output, p.where);
     const bool ok = dispatch_type(port.type_name(), [&]<class T>(std::type_identity<T>) {
-      outbound_.push_back(std::make_unique<TypedOutbound<T>>(p, config_, graph, participant_,
-                                                             +stamp));
+      outbound_.push_back(std::make_unique<TypedOutbound<T>>(p, config_, graph, +stamp));
     });
     if (!ok) {
       fail_at(p.where, "port '" + p.port + "' carries " + port.type_name() +
@@ -272,7 +274,7 @@ void Bridge::attach(Graph& graph) {
     }
     try {
       const bool ok = dispatch_type(port.type_name(), [&]<class T>(std::type_identity<T>) {
-        inbound_.push_back(std::make_unique<TypedInbound<T>>(s, config_, graph, participant_));
+        inbound_.push_back(std::make_unique<TypedInbound<T>>(s, config_, graph));
       });
       if (!ok) {
         fail_at(s.where, "port '" + s.port + "' carries " + port.type_name() +
@@ -283,6 +285,19 @@ void Bridge::attach(Graph& graph) {
       fail_at(s.where, e.what());
     }
   }
+}
+
+void Bridge::open() {
+  // Named so that `ganglion monitor list` can tell which graph a participant is.
+  dds_qos_t* named = dds_create_qos();
+  dds_qset_entity_name(named, ("ganglion " + config_.topic_name("")).c_str());
+  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config_.domain), named,
+                                        nullptr);
+  dds_delete_qos(named);
+  check(participant_, "cannot create a participant on domain " + std::to_string(config_.domain) +
+                          " (check CYCLONEDDS_URI)");
+  for (const auto& out : outbound_) out->open(participant_);
+  for (const auto& in : inbound_) in->open(participant_);
   const TopicQos status_qos{.reliable = true, .depth = 1, .transient_local = false};
   const TopicQos graph_qos{.reliable = true, .depth = 1, .transient_local = true};
   status_writer_ = make_writer(participant_, &ganglion_msgs_msg_dds__GraphStatus__desc,
@@ -303,6 +318,7 @@ void Bridge::attach(Graph& graph) {
 
 void Bridge::start(const RunView& view) {
   run_ = &view;
+  if (participant_ == 0) open();
   epoch_offset_ns_ = 0;
   if (view.realtime()) {
     // Header stamps of a real-time run are wall-clock time (what ROS 2 tools expect).

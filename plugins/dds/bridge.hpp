@@ -13,9 +13,10 @@
 /// - The bridge thread (one, not real-time) wakes at poll_hz or when a
 ///   subscribed topic has data, drains the taps, writes the due samples,
 ///   takes and checks inbound samples, and publishes status at status_hz.
-/// - attach() creates the participant, topics, writers and readers (so
-///   discovery runs while the graph is being set up); start() starts the
-///   thread; stop() joins it and deletes the participant.
+/// - attach() finds the ports and adds the taps and feeds (no network: `ganglion
+///   check` attaches too); open() (or the first start()) creates the participant,
+///   topics, writers and readers; start() starts the thread; stop() joins it.
+///   The participant lives until the bridge is destroyed.
 ///
 /// Inbound safety: only topics the section names are read (a reader exists
 /// for nothing else); each sample is checked (messages.hpp decode()) and a
@@ -56,6 +57,10 @@ class Bridge final : public Service {
   ~Bridge() override;
 
   void attach(Graph& graph) override;
+  /// Joins the domain: participant, topics, writers, readers. Called by
+  /// start() if not before; call it early to let discovery run while the
+  /// graph is set up. Throws ConfigError if Cyclone refuses.
+  void open();
   void start(const RunView& run) override;
   void stop() noexcept override;
   std::vector<std::string> report() const override;

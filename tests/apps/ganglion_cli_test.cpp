@@ -2,6 +2,7 @@
 // deterministic run that reproduces the in-process result bit for bit.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -156,4 +157,86 @@ TEST_CASE("a run that faults exits 1 and says the graph is in its safe state") {
   CHECK(r.code == 1);
   CHECK(r.err.find("run stopped: ") != std::string::npos);
   CHECK(r.err.find("not finite") != std::string::npos);
+}
+
+TEST_CASE("the record service writes one CSV of several groups' ports, losing nothing") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_record_test";
+  std::filesystem::create_directories(dir);
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);  // the section's file is relative to the working directory
+  const std::string config = kConfigs + "/good/recorded.yaml";
+  const Result r = ganglion_cli({"run", config, "--deterministic", "--duration", "2",
+                                 "--plugin-path", kPlugins});
+  const std::string first = read("recorded.csv");
+  const Result again = ganglion_cli({"run", config, "--deterministic", "--duration", "2",
+                                     "--plugin-path", kPlugins});
+  const std::string second = read("recorded.csv");
+  std::filesystem::current_path(cwd);
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  REQUIRE(again.code == 0);
+  CHECK(r.out.find("record: 2000 rows written to recorded.csv") != std::string::npos);
+  CHECK(first == second);  // deterministic runs record the same bytes
+
+  std::istringstream in(first);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "t,fast_count.out.seq,fast_count.out.value,slow_count.out.seq,"
+                "slow_count.out.value,doubled.out.seq,doubled.out.value");
+  // Rows at the fastest group's rate (1 kHz, the default): every fast sample
+  // in order, the slow group's newest sample at each row's time.
+  int rows = 0;
+  bool consistent = true;
+  while (std::getline(in, line)) {
+    double t = 0, fs = 0, fv = 0, ss = 0, sv = 0, ds = 0, dv = 0;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &t, &fs, &fv, &ss, &sv, &ds,
+                        &dv) == 7);
+    consistent = consistent && fs == rows + 1 && fv == rows + 1 && ds == rows + 1 &&
+                 dv == 2.0 * (rows + 1) && ss == rows / 10 + 1 && sv == ss &&
+                 std::abs(t - rows * 1e-3) < 1e-12;
+    ++rows;
+  }
+  CHECK(consistent);
+  CHECK(rows == 2000);
+}
+
+TEST_CASE("plot draws joint, error, effort and task figures of a recording as PNG") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_plot_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto csv = dir / "run.csv";
+  {
+    std::ofstream f(csv);
+    f << "t,robot.state.seq,robot.state.q[0],robot.state.q[1],robot.state.qdot[0],"
+         "robot.state.qdot[1],robot.state.effort[0],robot.state.effort[1],"
+         "plan.reference.seq,plan.reference.q[0],plan.reference.q[1],plan.reference.qdot[0],"
+         "plan.reference.qdot[1],plan.reference.qddot[0],plan.reference.qddot[1],"
+         "plan.reference.effort[0],plan.reference.effort[1],ctrl.effort.seq,ctrl.effort.tau[0],"
+         "ctrl.effort.tau[1],fk.pose.seq,fk.pose.position[0],fk.pose.position[1],"
+         "fk.pose.position[2],fk.pose.orientation[0],fk.pose.orientation[1],"
+         "fk.pose.orientation[2],fk.pose.orientation[3]\n";
+    for (int k = 0; k < 50; ++k) {
+      const double t = k * 0.01;
+      f << t << "," << k + 1 << "," << std::sin(t) << "," << std::cos(t) << ",0,0,0,0," << k + 1
+        << ",1,1,0,0,0,0,0,0," << k + 1 << "," << t << "," << -t << "," << k + 1 << ",0.3,0,"
+        << 0.5 + t << ",0,0,0,1\n";
+    }
+  }
+  const Result r = ganglion_cli({"plot", csv.string()});
+  REQUIRE_MESSAGE(r.code == 0, r.err);
+  for (const char* name :
+       {"joints.png", "velocities.png", "errors.png", "efforts.png", "task.png", "orientation.png"}) {
+    CAPTURE(name);
+    const std::string png = read((dir / "run_plots" / name).string());
+    REQUIRE(png.size() > 1000);
+    CHECK(png.substr(1, 3) == "PNG");
+    CHECK(r.out.find(name) != std::string::npos);
+  }
+  // The script shows what was drawn: the error panel subtracts measured from reference.
+  CHECK(read((dir / "run_plots" / "plot.gp").string()).find("($10-$3)") != std::string::npos);
+
+  const auto bad = dir / "bad.csv";
+  std::ofstream(bad) << "not,a,recording\n";
+  const Result e = ganglion_cli({"plot", bad.string()});
+  CHECK(e.code == 1);
+  CHECK(e.err.find("is not a recording") != std::string::npos);
 }

@@ -71,6 +71,7 @@ struct Run {
   Run(int joints, const std::string& section, double reference_timeout = 0.0)
       : plant(joints, reference_timeout), bridge(make(section)) {
     bridge->attach(plant.graph);
+    bridge->open();
     plant.graph.finalize();
     options.lock_memory = false;
     options.cpu_dma_latency_us = -1;
