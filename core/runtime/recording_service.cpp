@@ -195,10 +195,10 @@ class RecordingService final : public Service {
 
 ServiceType recording_service_type() {
   return ServiceType{
+      nullptr,
       "record",
       "writes chosen output ports to one CSV at a chosen rate (non-real-time side)",
-      [](const ServiceSection& s) { return std::make_unique<RecordingService>(s); },
-      nullptr};
+      [](const ServiceSection& s) { return std::make_unique<RecordingService>(s); }};
 }
 
 }  // namespace ganglion

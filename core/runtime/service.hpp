@@ -82,10 +82,13 @@ class Service {
 
 /// A kind of service, as a plugin declares it.
 struct ServiceType {
+  /// Set by the registry: the plugin that provides the service. Declared
+  /// first so that it is released last: `make` (its code is in the plugin)
+  /// must be destroyed while the library is still loaded.
+  std::shared_ptr<const void> library;
   std::string section;  ///< the config key it handles: "dds"
   std::string doc;      ///< one line for `ganglion list`
   std::function<std::unique_ptr<Service>(const ServiceSection&)> make;
-  std::shared_ptr<const void> library;  ///< set by the registry: the plugin that provides it
 };
 
 }  // namespace ganglion

@@ -519,7 +519,7 @@ std::unique_ptr<Service> make_bridge(const ServiceSection& section) {
 }
 
 ServiceType bridge_service_type() {
-  return {"dds",
+  return {nullptr, "dds",
           "DDS bridge (Cyclone DDS): publishes ports, accepts checked commands, publishes status",
           &make_bridge};
 }
