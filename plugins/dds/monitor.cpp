@@ -359,17 +359,17 @@ void draw(std::ostream& out, const ganglion_msgs_msg_dds__GraphStatus_* s,
     if (s->outbound_dropped > 0) out << "outbound samples dropped: " << s->outbound_dropped << "\n";
   }
   if (l && l->groups._length > 0) {
-    out << "rate groups         Hz      ticks  overruns   wake p50    p99   p99.9    max"
-           "   exec p50    p99    max (us)\n";
+    out << "rate groups         Hz      ticks  overruns | wake-up us: p50      p99    p99.9"
+           "      max | tick us: p50      p99      max\n";
     for (std::uint32_t i = 0; i < l->groups._length; ++i) {
       const auto& g = l->groups._buffer[i];
       auto us = [](std::uint64_t ns) { return static_cast<double>(ns) * 1e-3; };
       out << "  " << std::left << std::setw(14) << g.name << std::right << std::fixed
           << std::setprecision(0) << std::setw(6) << g.rate_hz << std::setw(11) << g.ticks
-          << std::setw(10) << g.overruns << std::setprecision(1) << std::setw(11)
-          << us(g.wakeup_p50) << std::setw(7) << us(g.wakeup_p99) << std::setw(8)
-          << us(g.wakeup_p999) << std::setw(7) << us(g.wakeup_max) << std::setw(11)
-          << us(g.exec_p50) << std::setw(7) << us(g.exec_p99) << std::setw(7) << us(g.exec_max)
+          << std::setw(10) << g.overruns << " |" << std::setprecision(1) << std::setw(16)
+          << us(g.wakeup_p50) << std::setw(9) << us(g.wakeup_p99) << std::setw(9)
+          << us(g.wakeup_p999) << std::setw(9) << us(g.wakeup_max) << " |" << std::setw(13)
+          << us(g.exec_p50) << std::setw(9) << us(g.exec_p99) << std::setw(9) << us(g.exec_max)
           << "\n";
     }
   }
