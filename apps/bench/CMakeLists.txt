@@ -47,3 +47,13 @@ target_include_directories(ganglion-bench-dynamics PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/robotics/kinematics ${PROJECT_SOURCE_DIR}/tests/robotics/dynamics)
 target_compile_definitions(ganglion-bench-dynamics PRIVATE
   GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
+
+# DDS bridge: loss and latency to another process, against ddsperf ping/pong
+# (not Google Benchmark; see docs/benchmarks/dds.md).
+add_executable(ganglion-bench-dds dds_bench.cpp)
+target_link_libraries(ganglion-bench-dds PRIVATE
+  ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components)
+target_compile_definitions(ganglion-bench-dds PRIVATE
+  GANGLION_DDS_PEER="$<TARGET_FILE:ganglion-dds-peer>")
+add_dependencies(ganglion-bench-dds ganglion-dds-peer)
+ganglion_strict_warnings(ganglion-bench-dds)
