@@ -1,6 +1,7 @@
 // The DDS bridge measured against its floor, in one run (not Google Benchmark):
 //
-//   CYCLONEDDS_URI=file://$PWD/configs/dds/loopback.xml build/bin/ganglion-bench-dds [SECONDS [POLL_HZ]]
+//   CYCLONEDDS_URI=file://$PWD/configs/dds/loopback.xml build/bin/ganglion-bench-dds [SECONDS
+//   [POLL_HZ]]
 //
 // POLL_HZ is the bridge's poll_hz (default 1000): how often its thread drains the taps.
 //
@@ -29,6 +30,7 @@
 #include "controllers/pd.hpp"
 #include "runtime/graph.hpp"
 #include "runtime/realtime_executor.hpp"
+#include "runtime/run_view.hpp"
 #include "sim/point_mass.hpp"
 
 using namespace ganglion;
@@ -55,26 +57,6 @@ std::unique_ptr<Graph> make_graph() {
   return g;
 }
 
-class View final : public RunView {
- public:
-  View(const Graph& g, const RealtimeExecutor& e) : g_(g), e_(e) {}
-  bool realtime() const override { return true; }
-  std::int64_t now_ns() const override { return e_.elapsed_ns(); }
-  std::vector<const GroupStatistics*> statistics() const override {
-    std::vector<const GroupStatistics*> s;
-    for (const auto& x : e_.statistics()) s.push_back(x.get());
-    return s;
-  }
-  std::vector<const Component*> components() const override {
-    const std::vector<Component*> all = g_.components();
-    return {all.begin(), all.end()};
-  }
-
- private:
-  const Graph& g_;
-  const RealtimeExecutor& e_;
-};
-
 RealtimeOptions options() {
   RealtimeOptions o;
   o.lock_memory = true;  // refused without privileges: then a warning, as in ganglion run
@@ -92,10 +74,10 @@ Wakeup wakeup(const RealtimeExecutor& e) {
 }
 
 void print_wakeup(const char* what, const Wakeup& w) {
-  std::printf("%-28s ticks %6llu  skipped %4llu  wake-up p50 %7.1f us  p99 %8.1f us  max %8.1f us\n",
-              what, static_cast<unsigned long long>(w.ticks),
-              static_cast<unsigned long long>(w.skipped), w.p50 * 1e-3, w.p99 * 1e-3,
-              w.max * 1e-3);
+  std::printf(
+      "%-28s ticks %6llu  skipped %4llu  wake-up p50 %7.1f us  p99 %8.1f us  max %8.1f us\n", what,
+      static_cast<unsigned long long>(w.ticks), static_cast<unsigned long long>(w.skipped),
+      w.p50 * 1e-3, w.p99 * 1e-3, w.max * 1e-3);
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -104,7 +86,9 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
-void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+void sleep_s(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
 
 }  // namespace
 
@@ -112,8 +96,11 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const double poll_hz = argc > 2 ? std::atof(argv[2]) : 1000.0;
   const int domain = 10 + static_cast<int>(getpid() % 200);
-  std::printf("ganglion-bench-dds: %.0f s per phase, bridge poll_hz %.0f, domain %d, "
-              "CYCLONEDDS_URI=%s\n", seconds, poll_hz, domain, std::getenv("CYCLONEDDS_URI") ? std::getenv("CYCLONEDDS_URI") : "(unset)");
+  std::printf(
+      "ganglion-bench-dds: %.0f s per phase, bridge poll_hz %.0f, domain %d, "
+      "CYCLONEDDS_URI=%s\n",
+      seconds, poll_hz, domain,
+      std::getenv("CYCLONEDDS_URI") ? std::getenv("CYCLONEDDS_URI") : "(unset)");
 
   // 1. Without the bridge.
   {
@@ -148,7 +135,7 @@ int main(int argc, char** argv) {
     g->finalize();
     sleep_s(1.0);  // discovery
     RealtimeExecutor exec(*g, options());
-    View view(*g, exec);
+    RealtimeRunView view(exec, *g);
     exec.start();
     bridge.start(view);
     sleep_s(seconds);
@@ -171,23 +158,26 @@ int main(int argc, char** argv) {
       gaps += static_cast<std::uint64_t>((stamps[i] - stamps[i - 1]) / 1'000'000 - 1);
     }
     print_wakeup("1 kHz group, bridge on:", w);
-    std::printf("JointState (7 joints) published %llu, received %zu, lost %lld; stamp gaps %llu "
-                "(the executor skipped %llu releases); tap drops %llu\n",
-                static_cast<unsigned long long>(published), stamps.size(),
-                static_cast<long long>(published) - static_cast<long long>(stamps.size()),
-                static_cast<unsigned long long>(gaps), static_cast<unsigned long long>(w.skipped),
-                static_cast<unsigned long long>(bridge.dropped(0)));
-    std::printf("release -> receipt in the other process: p50 %.1f us  p90 %.1f us  p99 %.1f us  "
-                "max %.1f us\n",
-                percentile(latency_us, 0.5), percentile(latency_us, 0.9),
-                percentile(latency_us, 0.99), percentile(latency_us, 1.0));
+    std::printf(
+        "JointState (7 joints) published %llu, received %zu, lost %lld; stamp gaps %llu "
+        "(the executor skipped %llu releases); tap drops %llu\n",
+        static_cast<unsigned long long>(published), stamps.size(),
+        static_cast<long long>(published) - static_cast<long long>(stamps.size()),
+        static_cast<unsigned long long>(gaps), static_cast<unsigned long long>(w.skipped),
+        static_cast<unsigned long long>(bridge.dropped(0)));
+    std::printf(
+        "release -> receipt in the other process: p50 %.1f us  p90 %.1f us  p99 %.1f us  "
+        "max %.1f us\n",
+        percentile(latency_us, 0.5), percentile(latency_us, 0.9), percentile(latency_us, 0.99),
+        percentile(latency_us, 1.0));
   }
 
   // 3. The floor: ddsperf ping/pong, same configuration, 1 kHz, same payload size.
   {
     const std::string d = std::to_string(static_cast<int>(seconds));
     const std::string dom = std::to_string(domain + 1);
-    const std::string pong = "ddsperf -i " + dom + " -D " + std::to_string(static_cast<int>(seconds) + 2) +
+    const std::string pong = "ddsperf -i " + dom + " -D " +
+                             std::to_string(static_cast<int>(seconds) + 2) +
                              " pong > /dev/null 2>&1 &";
     if (std::system(pong.c_str()) != 0) {
       std::fprintf(stderr, "cannot start ddsperf pong (cyclonedds-tools)\n");
@@ -213,10 +203,11 @@ int main(int argc, char** argv) {
     if (p50.empty()) {
       std::printf("ddsperf ping/pong: no round trips measured\n");
     } else {
-      std::printf("ddsperf ping/pong round trip (1 kHz, 300 B), median of %zu one-second "
-                  "reports: p50 %.1f us  p99 %.1f us  max %.1f us (one way ~ half)\n",
-                  p50.size(), percentile(p50, 0.5), percentile(p99, 0.5),
-                  *std::max_element(mx.begin(), mx.end()));
+      std::printf(
+          "ddsperf ping/pong round trip (1 kHz, 300 B), median of %zu one-second "
+          "reports: p50 %.1f us  p99 %.1f us  max %.1f us (one way ~ half)\n",
+          p50.size(), percentile(p50, 0.5), percentile(p99, 0.5),
+          *std::max_element(mx.begin(), mx.end()));
     }
   }
   return 0;

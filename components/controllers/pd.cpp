@@ -44,8 +44,7 @@ UpdateStatus Pd::update(const Tick& tick) noexcept {
     return UpdateStatus::fault;
   }
   JointEffort& out = effort.value();
-  const bool stale =
-      timeout_ns_ > 0 && tick.time_ns - reference.sample().stamp_ns > timeout_ns_;
+  const bool stale = timeout_ns_ > 0 && tick.time_ns - reference.sample().stamp_ns > timeout_ns_;
   if (reference.has_value() && !stale) {
     holding_ = false;
     const JointCommand& r = reference.value();

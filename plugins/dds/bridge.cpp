@@ -31,8 +31,8 @@ struct Qos {
     dds_qset_reliability(q, t.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                          DDS_MSECS(100));
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t.depth);
-    dds_qset_durability(q, t.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
-                                             : DDS_DURABILITY_VOLATILE);
+    dds_qset_durability(
+        q, t.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   }
   ~Qos() { dds_delete_qos(q); }
   Qos(const Qos&) = delete;
@@ -74,9 +74,9 @@ PortBase& find_port(Graph& graph, const std::string& endpoint, PortDirection dir
   }
   if (p->direction() != dir) {
     fail_at(where, "'" + endpoint + "' is an " +
-                       (p->direction() == PortDirection::input ? "input" : "output") +
-                       "; dds " + (dir == PortDirection::input ? "subscribe" : "publish") +
-                       " needs an " + (dir == PortDirection::input ? "input" : "output"));
+                       (p->direction() == PortDirection::input ? "input" : "output") + "; dds " +
+                       (dir == PortDirection::input ? "subscribe" : "publish") + " needs an " +
+                       (dir == PortDirection::input ? "input" : "output"));
   }
   return *p;
 }
@@ -246,11 +246,19 @@ Bridge::~Bridge() {
   if (participant_ > 0) dds_delete(participant_);
 }
 
-const InboundCounters& Bridge::inbound(std::size_t i) const { return inbound_.at(i)->counters; }
-std::uint64_t Bridge::published(std::size_t i) const { return outbound_.at(i)->published.load(); }
-std::uint64_t Bridge::dropped(std::size_t i) const { return outbound_.at(i)->dropped(); }
+const InboundCounters& Bridge::inbound(std::size_t i) const {
+  return inbound_.at(i)->counters;
+}
+std::uint64_t Bridge::published(std::size_t i) const {
+  return outbound_.at(i)->published.load();
+}
+std::uint64_t Bridge::dropped(std::size_t i) const {
+  return outbound_.at(i)->dropped();
+}
 
-std::int64_t Bridge::header_stamp(std::int64_t run_ns) const { return run_ns + epoch_offset_ns_; }
+std::int64_t Bridge::header_stamp(std::int64_t run_ns) const {
+  return run_ns + epoch_offset_ns_;
+}
 
 void Bridge::attach(Graph& graph) {
   graph_ = &graph;
@@ -291,8 +299,8 @@ void Bridge::open() {
   // Named so that `ganglion monitor list` can tell which graph a participant is.
   dds_qos_t* named = dds_create_qos();
   dds_qset_entity_name(named, ("ganglion " + config_.topic_name("")).c_str());
-  participant_ = dds_create_participant(static_cast<dds_domainid_t>(config_.domain), named,
-                                        nullptr);
+  participant_ =
+      dds_create_participant(static_cast<dds_domainid_t>(config_.domain), named, nullptr);
   dds_delete_qos(named);
   check(participant_, "cannot create a participant on domain " + std::to_string(config_.domain) +
                           " (check CYCLONEDDS_URI)");
@@ -328,38 +336,51 @@ void Bridge::start(const RunView& view) {
     epoch_offset_ns_ = wall - view.now_ns();
   }
   publish_description();
+  status_period_ns_ = config_.status_hz > 0 ? std::llround(1e9 / config_.status_hz) : 0;
+  next_status_ns_ = steady_ns();
   stop_.store(false);
-  thread_ = std::thread([this] { run(); });
+  // A deterministic run is served from poll(), between its slices, on the
+  // driving thread: simulated time is read only there, and what arrives is
+  // delivered at slice boundaries.
+  if (view.realtime()) thread_ = std::thread([this] { run(); });
 }
 
 void Bridge::stop() noexcept {
-  if (!thread_.joinable()) return;
-  stop_.store(true, std::memory_order_release);
-  dds_set_guardcondition(wake_, true);
-  thread_.join();
+  if (run_ == nullptr) return;
+  if (thread_.joinable()) {
+    stop_.store(true, std::memory_order_release);
+    dds_set_guardcondition(wake_, true);
+    thread_.join();
+  }
   // Last samples the taps still hold go out too.
   for (const auto& out : outbound_) out->service(*this);
+  run_ = nullptr;
+}
+
+void Bridge::step() noexcept {
+  const std::int64_t now = run_->now_ns();
+  for (const auto& in : inbound_) in->take(now);
+  for (const auto& out : outbound_) out->service(*this);
+  const std::int64_t t = steady_ns();
+  if (status_period_ns_ > 0 && t >= next_status_ns_) {
+    try {
+      publish_status(now);
+    } catch (...) {  // allocation failure: skip this status
+    }
+    next_status_ns_ = std::max(next_status_ns_ + status_period_ns_, t);
+  }
+}
+
+void Bridge::poll() {
+  if (!thread_.joinable() && run_ != nullptr) step();
 }
 
 void Bridge::run() noexcept {
   const std::int64_t period = std::llround(1e9 / config_.poll_hz);
-  const std::int64_t status_period =
-      config_.status_hz > 0 ? std::llround(1e9 / config_.status_hz) : 0;
   std::int64_t next = steady_ns();
-  std::int64_t next_status = next;
   while (!stop_.load(std::memory_order_acquire)) {
-    const std::int64_t now = run_->now_ns();
-    for (const auto& in : inbound_) in->take(now);
-    for (const auto& out : outbound_) out->service(*this);
-    const std::int64_t t = steady_ns();
-    if (status_period > 0 && t >= next_status) {
-      try {
-        publish_status(now);
-      } catch (...) {  // allocation failure: skip this status
-      }
-      next_status = std::max(next_status + status_period, t);
-    }
-    next = std::max(next + period, t);  // no catching up after a long stall
+    step();
+    next = std::max(next + period, steady_ns());  // no catching up after a long stall
     dds_waitset_wait(waitset_, nullptr, 0, std::max<std::int64_t>(next - steady_ns(), 0));
   }
 }
@@ -369,8 +390,8 @@ std::vector<std::string> Bridge::report() const {
   for (const auto& in : inbound_) {
     const auto rejected = in->counters.rejected.load();
     if (rejected == 0) continue;
-    std::string line = "dds: " + in->topic + ": " + std::to_string(rejected) +
-                       " samples rejected (";
+    std::string line =
+        "dds: " + in->topic + ": " + std::to_string(rejected) + " samples rejected (";
     bool first = true;
     for (int r = 1; r < kRejectionKinds; ++r) {
       const auto k = in->counters.by_reason[r].load();
@@ -410,7 +431,9 @@ struct Seq {
   }
 };
 
-char* str(std::string& s) { return s.data(); }
+char* str(std::string& s) {
+  return s.data();
+}
 
 std_msgs_msg_dds__Header_ header(std::int64_t stamp_ns) {
   return {to_time(stamp_ns), const_cast<char*>("")};
@@ -491,12 +514,12 @@ void Bridge::publish_description() {
   std::size_t i = 0;
   for (const Component* c : graph_->components()) {
     for (const PortBase* p : c->ports()) {
-      ports[i].items.push_back(
-          {keep(p->name()), keep(p->direction() == PortDirection::input ? "input" : "output"),
-           keep(p->type_name())});
+      ports[i].items.push_back({keep(p->name()),
+                                keep(p->direction() == PortDirection::input ? "input" : "output"),
+                                keep(p->type_name())});
     }
-    ganglion_msgs_msg_dds__ComponentDescription_ d{keep(c->name()), keep(c->type()),
-                                                   keep(graph_->group_of(*c)), {}};
+    ganglion_msgs_msg_dds__ComponentDescription_ d{
+        keep(c->name()), keep(c->type()), keep(graph_->group_of(*c)), {}};
     ports[i].into(d.ports);
     comps.items.push_back(d);
     ++i;

@@ -10,9 +10,11 @@
 ///   telemetry tap (a wait-free SPSC queue) that the bridge thread drains;
 ///   each subscribed port has a feed (a wait-free latest-value cell) that
 ///   the bridge thread writes. A full tap drops and counts; nothing waits.
-/// - The bridge thread (one, not real-time) wakes at poll_hz or when a
-///   subscribed topic has data, drains the taps, writes the due samples,
-///   takes and checks inbound samples, and publishes status at status_hz.
+/// - In a real-time run the bridge thread (one, not real-time) wakes at
+///   poll_hz or when a subscribed topic has data, drains the taps, writes the
+///   due samples, takes and checks inbound samples, and publishes status at
+///   status_hz. In a deterministic run there is no thread: poll(), between
+///   the run's slices on the driving thread, does the same steps.
 /// - attach() finds the ports and adds the taps and feeds (no network: `ganglion
 ///   check` attaches too); open() (or the first start()) creates the participant,
 ///   topics, writers and readers; start() starts the thread; stop() joins it.
@@ -62,6 +64,8 @@ class Bridge final : public Service {
   /// graph is set up. Throws ConfigError if Cyclone refuses.
   void open();
   void start(const RunView& run) override;
+  /// Deterministic runs: one bridge step (see the file comment).
+  void poll() override;
   void stop() noexcept override;
   std::vector<std::string> report() const override;
 
@@ -77,6 +81,7 @@ class Bridge final : public Service {
 
  private:
   void run() noexcept;
+  void step() noexcept;
   void publish_status(std::int64_t now_ns);
   void publish_description();
   std::int64_t header_stamp(std::int64_t run_ns) const;
@@ -91,6 +96,8 @@ class Bridge final : public Service {
   std::vector<std::unique_ptr<Outbound>> outbound_;
   std::vector<std::unique_ptr<Inbound>> inbound_;
   std::int64_t epoch_offset_ns_ = 0;  // wall clock minus run time (real-time runs)
+  std::int64_t status_period_ns_ = 0;
+  std::int64_t next_status_ns_ = 0;  // steady clock
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> status_published_{0};
   std::thread thread_;

@@ -30,8 +30,10 @@ void check_name(const StrictMap& m, const std::string& key, const std::string& v
   }
   if (!value.empty()) ok = ok && value.front() != '/' && value.back() != '/';
   if (!ok) {
-    yaml::fail(m.where(key), "'" + key + "' must be a ROS 2 name (letters, digits, '_', inner '/'),"
-                             " found '" + value + "'");
+    yaml::fail(m.where(key), "'" + key +
+                                 "' must be a ROS 2 name (letters, digits, '_', inner '/'),"
+                                 " found '" +
+                                 value + "'");
   }
 }
 
@@ -71,7 +73,8 @@ TopicQos read_qos(const StrictMap& m, TopicQos qos) {
   return qos;
 }
 
-std::vector<double> reals(const YAML::Node& node, const std::string& file, const std::string& what) {
+std::vector<double> reals(const YAML::Node& node, const std::string& file,
+                          const std::string& what) {
   if (!node.IsSequence()) yaml::fail(yaml::location(file, node), "'" + what + "' must be a list");
   std::vector<double> out;
   for (const auto& e : node) {
@@ -151,8 +154,8 @@ void read_bounds(const StrictMap& m, const std::string& file, const std::string&
       if (!l.has(key)) continue;
       const auto v = reals(l.get(key), file, key);
       size_to(static_cast<int>(v.size()), "limits");
-      JointVector& target = std::string(key) == "q_min"   ? b.q_min
-                            : std::string(key) == "q_max" ? b.q_max
+      JointVector& target = std::string(key) == "q_min"      ? b.q_min
+                            : std::string(key) == "q_max"    ? b.q_max
                             : std::string(key) == "qdot_max" ? b.qdot_max
                                                              : b.effort_max;
       for (int i = 0; i < b.n; ++i) {
@@ -219,9 +222,9 @@ BridgeConfig parse_bridge_config(const YAML::Node& node, const std::string& file
     const YAML::Node list = top.get("publish");
     if (!list.IsSequence()) yaml::fail(top.where("publish"), "'publish' must be a list");
     for (const auto& e : list) {
-      const StrictMap m(e, file, "dds publish entry",
-                        {"port", "topic", "rate_hz", "reliability", "depth", "durability",
-                         "joints", "frame_id"});
+      const StrictMap m(
+          e, file, "dds publish entry",
+          {"port", "topic", "rate_hz", "reliability", "depth", "durability", "joints", "frame_id"});
       PublishSpec p;
       p.where = m.where();
       p.port = port_name(m);
@@ -248,8 +251,8 @@ BridgeConfig parse_bridge_config(const YAML::Node& node, const std::string& file
     if (!list.IsSequence()) yaml::fail(top.where("subscribe"), "'subscribe' must be a list");
     for (const auto& e : list) {
       const StrictMap m(e, file, "dds subscribe entry",
-                        {"topic", "port", "type", "timeout", "reliability", "depth",
-                         "durability", "model", "joints", "limits"});
+                        {"topic", "port", "type", "timeout", "reliability", "depth", "durability",
+                         "model", "joints", "limits"});
       SubscribeSpec s;
       s.where = m.where();
       s.topic = m.string("topic");

@@ -31,17 +31,17 @@ namespace ganglion::dds {
 
 /// DDS QoS of one topic.
 struct TopicQos {
-  bool reliable = true;         ///< reliable (true) or best effort
-  int depth = 10;               ///< keep-last history depth (>= 1)
-  bool transient_local = false; ///< durability: late joiners get the last `depth` samples
+  bool reliable = true;          ///< reliable (true) or best effort
+  int depth = 10;                ///< keep-last history depth (>= 1)
+  bool transient_local = false;  ///< durability: late joiners get the last `depth` samples
 };
 
 /// One published output port.
 struct PublishSpec {
-  SourceLocation where;             ///< of the entry, for errors found later
-  std::string port;                 ///< "component.port" (an output)
-  std::string topic;                ///< topic name under the namespace
-  double rate_hz = 0;               ///< at most this many samples per second (0: every sample)
+  SourceLocation where;  ///< of the entry, for errors found later
+  std::string port;      ///< "component.port" (an output)
+  std::string topic;     ///< topic name under the namespace
+  double rate_hz = 0;    ///< at most this many samples per second (0: every sample)
   TopicQos qos;
   std::vector<std::string> joints;  ///< joint names for joint messages (empty: joint_1..)
   std::string frame_id;             ///< header frame

@@ -18,18 +18,28 @@ std::int64_t from_time(const builtin_interfaces_msg_dds__Time_& t) noexcept {
   return static_cast<std::int64_t>(t.sec) * 1'000'000'000 + t.nanosec;
 }
 
-const char* supported_types() { return "JointState, JointCommand, JointEffort, Pose, Twist, Wrench"; }
+const char* supported_types() {
+  return "JointState, JointCommand, JointEffort, Pose, Twist, Wrench";
+}
 
 const char* to_string(Rejection r) {
   switch (r) {
-    case Rejection::none: return "accepted";
-    case Rejection::non_finite: return "non-finite value";
-    case Rejection::dimension: return "wrong number of joints";
-    case Rejection::names: return "joint names differ from the configured ones";
-    case Rejection::position_limit: return "position outside limits";
-    case Rejection::velocity_limit: return "velocity above limit";
-    case Rejection::effort_limit: return "effort above limit";
-    case Rejection::not_unit: return "quaternion not of unit norm";
+    case Rejection::none:
+      return "accepted";
+    case Rejection::non_finite:
+      return "non-finite value";
+    case Rejection::dimension:
+      return "wrong number of joints";
+    case Rejection::names:
+      return "joint names differ from the configured ones";
+    case Rejection::position_limit:
+      return "position outside limits";
+    case Rejection::velocity_limit:
+      return "velocity above limit";
+    case Rejection::effort_limit:
+      return "effort above limit";
+    case Rejection::not_unit:
+      return "quaternion not of unit norm";
   }
   return "?";
 }
@@ -202,10 +212,10 @@ Rejection decode(const typename MessageOf<T>::type& m, const JointBounds& b, T& 
 
 template Rejection decode<JointState>(const sensor_msgs_msg_dds__JointState_&, const JointBounds&,
                                       JointState&) noexcept;
-template Rejection decode<JointCommand>(const sensor_msgs_msg_dds__JointState_&,
-                                        const JointBounds&, JointCommand&) noexcept;
-template Rejection decode<JointEffort>(const sensor_msgs_msg_dds__JointState_&,
-                                       const JointBounds&, JointEffort&) noexcept;
+template Rejection decode<JointCommand>(const sensor_msgs_msg_dds__JointState_&, const JointBounds&,
+                                        JointCommand&) noexcept;
+template Rejection decode<JointEffort>(const sensor_msgs_msg_dds__JointState_&, const JointBounds&,
+                                       JointEffort&) noexcept;
 
 Rejection decode(const geometry_msgs_msg_dds__PoseStamped_& m, Pose& out) noexcept {
   const auto& p = m.pose.position;

@@ -44,7 +44,9 @@ template <>
 struct MessageOf<JointState> {
   using type = sensor_msgs_msg_dds__JointState_;
   static constexpr const char* ros_type = "sensor_msgs/msg/JointState";
-  static const dds_topic_descriptor_t* descriptor() { return &sensor_msgs_msg_dds__JointState__desc; }
+  static const dds_topic_descriptor_t* descriptor() {
+    return &sensor_msgs_msg_dds__JointState__desc;
+  }
 };
 template <>
 struct MessageOf<JointCommand> : MessageOf<JointState> {};
@@ -77,9 +79,9 @@ struct MessageOf<Wrench> {
 
 /// True for the port types carried as a JointState_ message.
 template <class T>
-inline constexpr bool kIsJointType = std::is_same_v<T, JointState> ||
-                                     std::is_same_v<T, JointCommand> ||
-                                     std::is_same_v<T, JointEffort>;
+inline constexpr bool kIsJointType =
+    std::is_same_v<T, JointState> || std::is_same_v<T, JointCommand> ||
+    std::is_same_v<T, JointEffort>;
 
 /// Calls f(std::type_identity<T>{}) for the port type named `type_name`;
 /// returns false (f not called) if the bridge does not carry that type.
@@ -116,7 +118,7 @@ class OutboundMessage {
  private:
   Message msg_{};
   std::string frame_id_;
-  std::vector<std::string> names_;      // kMaxJoints entries
+  std::vector<std::string> names_;  // kMaxJoints entries
   std::array<char*, kMaxJoints> name_ptrs_{};
   std::array<double, kMaxJoints> position_{}, velocity_{}, effort_{};
 };
@@ -124,13 +126,13 @@ class OutboundMessage {
 /// Why an inbound message was refused. `none` means accepted.
 enum class Rejection : std::uint8_t {
   none,
-  non_finite,       ///< a NaN or infinite entry
-  dimension,        ///< wrong number of joints / entries
-  names,            ///< joint names differ from the configured ones
-  position_limit,   ///< a position outside [q_min, q_max]
-  velocity_limit,   ///< |velocity| above qdot_max
-  effort_limit,     ///< |effort| above effort_max
-  not_unit,         ///< quaternion norm not within 1e-3 of 1
+  non_finite,      ///< a NaN or infinite entry
+  dimension,       ///< wrong number of joints / entries
+  names,           ///< joint names differ from the configured ones
+  position_limit,  ///< a position outside [q_min, q_max]
+  velocity_limit,  ///< |velocity| above qdot_max
+  effort_limit,    ///< |effort| above effort_max
+  not_unit,        ///< quaternion norm not within 1e-3 of 1
 };
 inline constexpr int kRejectionKinds = 8;
 

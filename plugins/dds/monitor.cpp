@@ -141,9 +141,12 @@ struct Discovery {
 };
 
 void discover(dds_entity_t pp, double wait, Discovery& d) {
-  const dds_entity_t rp = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
-  const dds_entity_t rw = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
-  const dds_entity_t rr = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  const dds_entity_t rp =
+      dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+  const dds_entity_t rw =
+      dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  const dds_entity_t rr =
+      dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
   std::this_thread::sleep_for(std::chrono::duration<double>(wait));
   dds_guid_t self{};
   dds_get_guid(pp, &self);
@@ -278,10 +281,10 @@ int echo_as(const Options& o, dds_entity_t pp, const dds_topic_descriptor_t* des
   dds_waitset_attach(ws, dds_create_readcondition(reader, DDS_ANY_STATE), 0);
   const auto t0 = std::chrono::steady_clock::now();
   long seen = 0;
-  while ((o.count == 0 || seen < o.count) &&
-         (o.duration == 0 ||
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() <
-              o.duration)) {
+  while (
+      (o.count == 0 || seen < o.count) &&
+      (o.duration == 0 ||
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < o.duration)) {
     dds_waitset_wait(ws, nullptr, 0, DDS_MSECS(100));
     void* samples[16] = {};
     dds_sample_info_t infos[16];
@@ -311,25 +314,32 @@ int cmd_echo(const Options& o, std::ostream& out, std::ostream& err) {
   const dds_qos_t* qos = d.writer_qos.count(o.topic) ? d.writer_qos[o.topic] : nullptr;
   auto is = [&](const dds_topic_descriptor_t& desc) { return type == desc.m_typename; };
   if (is(sensor_msgs_msg_dds__JointState__desc)) {
-    return echo_as<sensor_msgs_msg_dds__JointState_>(o, pp.id, &sensor_msgs_msg_dds__JointState__desc, qos, out);
+    return echo_as<sensor_msgs_msg_dds__JointState_>(
+        o, pp.id, &sensor_msgs_msg_dds__JointState__desc, qos, out);
   }
   if (is(geometry_msgs_msg_dds__PoseStamped__desc)) {
-    return echo_as<geometry_msgs_msg_dds__PoseStamped_>(o, pp.id, &geometry_msgs_msg_dds__PoseStamped__desc, qos, out);
+    return echo_as<geometry_msgs_msg_dds__PoseStamped_>(
+        o, pp.id, &geometry_msgs_msg_dds__PoseStamped__desc, qos, out);
   }
   if (is(geometry_msgs_msg_dds__TwistStamped__desc)) {
-    return echo_as<geometry_msgs_msg_dds__TwistStamped_>(o, pp.id, &geometry_msgs_msg_dds__TwistStamped__desc, qos, out);
+    return echo_as<geometry_msgs_msg_dds__TwistStamped_>(
+        o, pp.id, &geometry_msgs_msg_dds__TwistStamped__desc, qos, out);
   }
   if (is(geometry_msgs_msg_dds__WrenchStamped__desc)) {
-    return echo_as<geometry_msgs_msg_dds__WrenchStamped_>(o, pp.id, &geometry_msgs_msg_dds__WrenchStamped__desc, qos, out);
+    return echo_as<geometry_msgs_msg_dds__WrenchStamped_>(
+        o, pp.id, &geometry_msgs_msg_dds__WrenchStamped__desc, qos, out);
   }
   if (is(ganglion_msgs_msg_dds__GraphStatus__desc)) {
-    return echo_as<ganglion_msgs_msg_dds__GraphStatus_>(o, pp.id, &ganglion_msgs_msg_dds__GraphStatus__desc, qos, out);
+    return echo_as<ganglion_msgs_msg_dds__GraphStatus_>(
+        o, pp.id, &ganglion_msgs_msg_dds__GraphStatus__desc, qos, out);
   }
   if (is(ganglion_msgs_msg_dds__LoopStatistics__desc)) {
-    return echo_as<ganglion_msgs_msg_dds__LoopStatistics_>(o, pp.id, &ganglion_msgs_msg_dds__LoopStatistics__desc, qos, out);
+    return echo_as<ganglion_msgs_msg_dds__LoopStatistics_>(
+        o, pp.id, &ganglion_msgs_msg_dds__LoopStatistics__desc, qos, out);
   }
   if (is(ganglion_msgs_msg_dds__GraphDescription__desc)) {
-    return echo_as<ganglion_msgs_msg_dds__GraphDescription_>(o, pp.id, &ganglion_msgs_msg_dds__GraphDescription__desc, qos, out);
+    return echo_as<ganglion_msgs_msg_dds__GraphDescription_>(
+        o, pp.id, &ganglion_msgs_msg_dds__GraphDescription__desc, qos, out);
   }
   err << "ganglion monitor echo: '" << o.topic << "' carries " << type
       << ", not a type ganglion knows\n";
@@ -393,15 +403,20 @@ int cmd_status(const Options& o, std::ostream& out) {
   const auto t0 = std::chrono::steady_clock::now();
   bool shown = false;
   while (o.duration == 0 ||
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < o.duration) {
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() <
+             o.duration) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     void* s[1] = {};
     void* l[1] = {};
     dds_sample_info_t si[1], li[1];
     const dds_return_t ns = dds_read(rs, s, si, 1, 1);
     const dds_return_t nl = dds_read(rl, l, li, 1, 1);
-    const auto* status = ns > 0 && si[0].valid_data ? static_cast<const ganglion_msgs_msg_dds__GraphStatus_*>(s[0]) : nullptr;
-    const auto* loop = nl > 0 && li[0].valid_data ? static_cast<const ganglion_msgs_msg_dds__LoopStatistics_*>(l[0]) : nullptr;
+    const auto* status = ns > 0 && si[0].valid_data
+                             ? static_cast<const ganglion_msgs_msg_dds__GraphStatus_*>(s[0])
+                             : nullptr;
+    const auto* loop = nl > 0 && li[0].valid_data
+                           ? static_cast<const ganglion_msgs_msg_dds__LoopStatistics_*>(l[0])
+                           : nullptr;
     if (status) {
       if (tty) out << "\033[H\033[2J";
       out << "graph status on " << prefix << "ganglion/status (domain " << o.domain << ")\n";

@@ -67,8 +67,8 @@ int receive(dds_entity_t pp, const char* name, long count, double timeout) {
     }
     if (n > 0) dds_return_loan(reader, samples, n);
   }
-  for (const auto& [stamp, recv] : seen) std::printf("%lld %lld\n", static_cast<long long>(stamp),
-                                                     static_cast<long long>(recv));
+  for (const auto& [stamp, recv] : seen)
+    std::printf("%lld %lld\n", static_cast<long long>(stamp), static_cast<long long>(recv));
   std::printf("done %zu\n", seen.size());
   return static_cast<long>(seen.size()) == count ? 0 : 1;
 }
@@ -114,8 +114,9 @@ int send(dds_entity_t pp, const char* name, double rate, long repeat,
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::fprintf(stderr, "usage: %s receive DOMAIN TOPIC COUNT TIMEOUT_S\n"
-                         "       %s send DOMAIN TOPIC RATE_HZ REPEAT POSITIONS...\n",
+    std::fprintf(stderr,
+                 "usage: %s receive DOMAIN TOPIC COUNT TIMEOUT_S\n"
+                 "       %s send DOMAIN TOPIC RATE_HZ REPEAT POSITIONS...\n",
                  argv[0], argv[0]);
     return 2;
   }

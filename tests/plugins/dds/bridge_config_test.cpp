@@ -80,8 +80,8 @@ subscribe:
   const JointBounds& b = c.subscribe[0].bounds;
   REQUIRE(b.n == 7);
   CHECK(b.names[0] == "panda_joint1");
-  CHECK(b.q_max[0] == 0.5);                          // narrowed
-  CHECK(b.q_max[1] == doctest::Approx(1.7628));      // the URDF's, not 9
+  CHECK(b.q_max[0] == 0.5);                      // narrowed
+  CHECK(b.q_max[1] == doctest::Approx(1.7628));  // the URDF's, not 9
   CHECK(b.q_min[3] == doctest::Approx(-3.0718));
   CHECK(b.qdot_max[0] == doctest::Approx(2.175));
   CHECK(b.effort_max[6] == doctest::Approx(12.0));
@@ -116,8 +116,7 @@ TEST_CASE("attach checks the ports against the graph") {
   CHECK(attach_error("publish: [{port: pd.reference, topic: s}]")
             .find("'pd.reference' is an input; dds publish needs an output") != std::string::npos);
   CHECK(attach_error("subscribe: [{topic: s, port: pd.reference}]")
-            .find("needs the number of joints: give model, joints or limits") !=
-        std::string::npos);
+            .find("needs the number of joints: give model, joints or limits") != std::string::npos);
   CHECK(attach_error("subscribe: [{topic: s, port: pd.reference, type: Pose, joints: 2}]")
             .find("says type Pose, but port 'pd.reference' carries JointCommand") !=
         std::string::npos);

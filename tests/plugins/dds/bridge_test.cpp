@@ -11,15 +11,18 @@
 #include <thread>
 
 #include "bridge.hpp"
-#include "monitor.hpp"
 #include "dds_test_graph.hpp"
+#include "monitor.hpp"
+#include "runtime/run_view.hpp"
 
 using namespace ganglion;
 using namespace ganglion::dds;
 
 namespace {
 
-int test_domain() { return 10 + static_cast<int>(getpid() % 200); }
+int test_domain() {
+  return 10 + static_cast<int>(getpid() % 200);
+}
 
 std::unique_ptr<Bridge> make(const std::string& body) {
   const std::string text =
@@ -31,8 +34,7 @@ std::unique_ptr<Bridge> make(const std::string& body) {
 class Peer {
  public:
   explicit Peer(const std::string& args) {
-    const std::string cmd =
-        std::string(GANGLION_DDS_PEER) + " " + args + " 2>&1";
+    const std::string cmd = std::string(GANGLION_DDS_PEER) + " " + args + " 2>&1";
     pipe_ = popen(cmd.c_str(), "r");
     REQUIRE(pipe_ != nullptr);
   }
@@ -66,7 +68,7 @@ struct Run {
   std::unique_ptr<Bridge> bridge;
   RealtimeOptions options;
   std::unique_ptr<RealtimeExecutor> exec;
-  std::unique_ptr<test::RealtimeView> view;
+  std::unique_ptr<RealtimeRunView> view;
 
   Run(int joints, const std::string& section, double reference_timeout = 0.0)
       : plant(joints, reference_timeout), bridge(make(section)) {
@@ -76,7 +78,7 @@ struct Run {
     options.lock_memory = false;
     options.cpu_dma_latency_us = -1;
     exec = std::make_unique<RealtimeExecutor>(plant.graph, options);
-    view = std::make_unique<test::RealtimeView>(plant.graph, *exec);
+    view = std::make_unique<RealtimeRunView>(*exec, plant.graph);
   }
   void start() {
     exec->start();
@@ -89,9 +91,13 @@ struct Run {
   double q0() const { return plant.plant->state.sample().value.q[0]; }
 };
 
-void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+void sleep_s(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
 
-std::string topic(const std::string& name) { return "rt/test/" + name; }
+std::string topic(const std::string& name) {
+  return "rt/test/" + name;
+}
 
 std::string peer_send(const std::string& name, double rate, int repeat, const std::string& sets) {
   return "send " + std::to_string(test_domain()) + " " + topic(name) + " " + std::to_string(rate) +
@@ -175,8 +181,9 @@ TEST_CASE("out-of-range, NaN and wrongly sized setpoints are refused, counted, n
   CHECK(run.q0() == 0.0);  // never moved: the controller held its first position
   const auto lines = run.bridge->report();
   REQUIRE(lines.size() == 1);
-  CHECK(lines[0] == "dds: rt/test/setpoint: 5 samples rejected (2 non-finite value, 1 wrong "
-                    "number of joints, 2 position outside limits)");
+  CHECK(lines[0] ==
+        "dds: rt/test/setpoint: 5 samples rejected (2 non-finite value, 1 wrong "
+        "number of joints, 2 position outside limits)");
 }
 
 TEST_CASE("a topic the config does not enable reaches nothing") {
@@ -223,9 +230,9 @@ TEST_CASE("ganglion monitor lists, echoes and shows the status of a running grap
   CHECK(monitor_main({"list", "--domain", domain, "--wait", "1.5"}, list, err) == 0);
   CHECK(monitor_main({"echo", "rt/test/joint_states", "--domain", domain, "--count", "3"}, echo,
                      err) == 0);
-  CHECK(monitor_main({"status", "--namespace", "test", "--domain", domain, "--once", "--duration",
-                      "5"},
-                     status, err) == 0);
+  CHECK(monitor_main(
+            {"status", "--namespace", "test", "--domain", domain, "--once", "--duration", "5"},
+            status, err) == 0);
   run.stop();
   MESSAGE(list.str() << echo.str() << status.str() << err.str());
   CHECK(list.str().find("rt/test/joint_states") != std::string::npos);
@@ -246,4 +253,40 @@ TEST_CASE("ganglion monitor lists, echoes and shows the status of a running grap
   std::ostringstream usage;
   CHECK(monitor_main({"echo"}, usage, usage) == 2);
   CHECK(usage.str().find("echo needs a TOPIC") != std::string::npos);
+}
+
+TEST_CASE("a deterministic run is served from poll(), with simulated stamps") {
+  test::PlantGraph plant(2);
+  Bridge bridge(parse_bridge_config(
+      YAML::Load("domain: " + std::to_string(test_domain()) +
+                 "\nnamespace: test\npublish: [{port: plant.state, topic: sim_states, "
+                 "rate_hz: 100, depth: 200}]\n"),
+      "test.yaml", "."));
+  bridge.attach(plant.graph);
+  bridge.open();
+  plant.graph.finalize();
+  Peer peer("receive " + std::to_string(test_domain()) + " " + topic("sim_states") + " 100 20");
+  REQUIRE(peer.line() == "ready");
+  sleep_s(1.0);  // discovery, so that no sample goes out before the reader matched
+  DeterministicExecutor exec(plant.graph);
+  DeterministicRunView view(exec, plant.graph);
+  exec.start();
+  bridge.start(view);
+  for (int slice = 0; slice < 10; ++slice) {
+    exec.run_for(100'000'000);
+    bridge.poll();
+  }
+  exec.stop();
+  bridge.stop();
+  std::vector<std::int64_t> stamps;
+  for (std::string l = peer.line(); !l.empty() && l.rfind("done", 0) != 0; l = peer.line()) {
+    stamps.push_back(std::stoll(l));
+  }
+  CHECK(peer.close() == 0);
+  REQUIRE(stamps.size() == 100);
+  // Simulated time from 0; 1 kHz ticks rate-limited to 100 Hz: every 10th tick.
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    CHECK(stamps[i] == static_cast<std::int64_t>(i) * 10'000'000);
+  }
+  CHECK(bridge.published(0) == 100);
 }

@@ -1,15 +1,13 @@
 #pragma once
 // A plant and a controller for the DDS tests: sim.point_mass (n masses,
 // m = 1 kg) under controllers.pd (kp 100, kd 20: critically damped), in one
-// 1 kHz group, plus a RunView over a real-time executor.
+// 1 kHz group.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "controllers/pd.hpp"
 #include "runtime/graph.hpp"
-#include "runtime/realtime_executor.hpp"
-#include "runtime/service.hpp"
 #include "sim/point_mass.hpp"
 
 namespace ganglion::test {
@@ -38,28 +36,6 @@ struct PlantGraph {
     graph.connect("plant.state", "pd.state");
     graph.connect("pd.effort", "plant.effort");
   }
-};
-
-/// What a service sees of a real-time run.
-class RealtimeView final : public RunView {
- public:
-  RealtimeView(const Graph& graph, const RealtimeExecutor& exec) : graph_(graph), exec_(exec) {}
-  bool realtime() const override { return true; }
-  std::int64_t now_ns() const override { return exec_.elapsed_ns(); }
-  std::vector<const GroupStatistics*> statistics() const override {
-    std::vector<const GroupStatistics*> s;
-    for (const auto& g : exec_.statistics()) s.push_back(g.get());
-    return s;
-  }
-  std::vector<const Component*> components() const override {
-    std::vector<const Component*> c;
-    for (const Component* x : graph_.components()) c.push_back(x);
-    return c;
-  }
-
- private:
-  const Graph& graph_;
-  const RealtimeExecutor& exec_;
 };
 
 }  // namespace ganglion::test

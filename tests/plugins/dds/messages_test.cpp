@@ -9,8 +9,8 @@
 
 using namespace ganglion;
 using namespace ganglion::dds;
-using ganglion::test::AllocationGuard;
 using ganglion::test::allocation_counting_available;
+using ganglion::test::AllocationGuard;
 
 namespace {
 
