@@ -58,3 +58,13 @@ target_compile_definitions(ganglion-bench-sim PRIVATE
   GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(ganglion-bench-sim ganglion_mujoco ganglion_kinematics ganglion_planners
   ganglion_controllers ganglion_actuators)
+
+# DDS bridge: loss and latency to another process, against ddsperf ping/pong
+# (not Google Benchmark; see docs/benchmarks/dds.md).
+add_executable(ganglion-bench-dds dds_bench.cpp)
+target_link_libraries(ganglion-bench-dds PRIVATE
+  ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components)
+target_compile_definitions(ganglion-bench-dds PRIVATE
+  GANGLION_DDS_PEER="$<TARGET_FILE:ganglion-dds-peer>")
+add_dependencies(ganglion-bench-dds ganglion-dds-peer)
+ganglion_strict_warnings(ganglion-bench-dds)

@@ -16,6 +16,7 @@
 #include <memory>
 #include <thread>
 
+#include "monitor.hpp"
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/graph_builder.hpp"
@@ -46,6 +47,7 @@ const char* kUsage =
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
     "  plot CSV     draw PNG figures of a recording (the record service's CSV)\n"
+    "  monitor ...  watch a DDS domain: list, echo TOPIC, status (see 'ganglion monitor --help')\n"
     "\n"
     "'ganglion <command> --help' describes a command's options.\n";
 
@@ -457,6 +459,7 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     if (command == "list") return cmd_list(args, out, err);
     if (command == "graph") return cmd_graph(args, out);
     if (command == "plot") return cmd_plot(args, out);
+    if (command == "monitor") return dds::monitor_main(args, out, err);
     err << "ganglion: unknown command '" << command << "'\n" << kUsage;
     return kUsageError;
   } catch (const UsageError& e) {
