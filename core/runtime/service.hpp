@@ -49,7 +49,9 @@ struct ServiceSection {
 };
 
 /// What a service may ask of the run it is attached to. Valid from start()
-/// until stop() returns. Callable from any thread.
+/// until stop() returns. In a real-time run callable from any thread; in a
+/// deterministic run only from the driving thread (in start(), poll() and
+/// stop()), since the simulated clock belongs to that thread.
 class RunView {
  public:
   virtual ~RunView() = default;
