@@ -14,7 +14,8 @@
 ///
 /// Algorithm (details in profile_solver.hpp and axis_planner.hpp):
 ///  1. Validate limits and states; reject states that must violate a limit.
-///  2. Per DoF, the feasible durations: closed-form extremal profiles of a
+///  2. Per DoF, the feasible durations (rest-to-rest DoFs: a closed-form
+///     minimum, every longer duration feasible): closed-form extremal profiles of a
 ///     fixed duration (maximal and minimal final position; seven
 ///     constant-jerk segments: ramp, acceleration plateau, ramp, velocity
 ///     cruise, ramp, plateau, ramp) bound the reachable positions; the
@@ -30,13 +31,15 @@
 ///  The non-limiting DoFs' blends are valid but not unique: re-planning from
 ///  an intermediate state can choose a different (equally valid) shape for
 ///  them. update() passes the remaining duration of the trajectory it
-///  follows as a hint, which keeps re-planning on the synchronised duration
-///  almost always; near the end of a motion a non-limiting DoF's feasible
-///  window can shrink below what the duration search resolves, and the
-///  re-planned motion then finishes later (still within limits and on
-///  target): 3 of 100 random 3-DoF motions of the benchmark distribution,
-///  re-planned every 1 ms, in our runs. One-DoF and phase-synchronised
-///  motions re-plan onto themselves (tested).
+///  follows as a hint, which keeps re-planning on the synchronised duration.
+///  Near the end of a motion every DoF's feasible window shrinks to a sliver
+///  next to its minimum transfer time, where the extremal profiles are
+///  built with care (profile_solver.cpp, max_profile and
+///  fixed_duration_motion): a profile of exactly the requested duration, a
+///  lone surviving extremal shape, or two shapes in either order. Time-
+///  synchronised motions re-planned every 1 ms finish with the one-shot
+///  plan (tested on 300 random 2-4 DoF motions, and 1000 more 3-DoF ones by
+///  hand); one-DoF and phase-synchronised motions re-plan onto themselves.
 
 #include "robotics/trajectory/axis_planner.hpp"
 #include "robotics/trajectory/input_parameter.hpp"

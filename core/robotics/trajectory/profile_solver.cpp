@@ -149,6 +149,11 @@ bool max_profile(const MaxContext& c, double T, Profile& out) {
   // (the three-ramp formulas degenerate there, S -> 0).
   if (T <= c.fastest.duration * (1.0 + 1e-9) + 1e-9) {
     if (T < c.fastest.duration * (1.0 - 1e-9) - 1e-9) return false;
+    // Just above the transfer time, a profile of exactly T (any one: the
+    // extremal positions differ by O(amax dT^2) there), so that the end
+    // position is not off by vf dT. A re-planned DoF that follows its
+    // minimum transfer sits exactly here at the end of its motion.
+    if (T > c.fastest.duration && velocity_fixed_duration(T, s, c.vf, af, l, out)) return true;
     out.reset(s.p, s.v, s.a);
     append(out, c.fastest);
     return true;
@@ -432,7 +437,60 @@ bool feasible_durations(const AxisState& s, const AxisState& target, const AxisL
   return out.count > 0 && std::isinf(out.hi[out.count - 1]);
 }
 
+double rest_to_rest_duration(double D, const AxisLimits& lim) {
+  if (std::abs(D) <= position_tolerance(D)) return 0.0;
+  // Towards positive D: speed up under amax (A), slow down under -amin (B);
+  // negative D is the mirror image.
+  const double J = lim.jmax, V = D > 0.0 ? lim.vmax : -lim.vmin;
+  const double A = D > 0.0 ? lim.amax : -lim.amin, B = D > 0.0 ? -lim.amin : lim.amax;
+  const double d = std::abs(D);
+  // Time from rest to rest at peak velocity vp under acceleration limit c:
+  // a trapezoid in acceleration if vp >= c^2 / J, a triangle otherwise; by
+  // symmetry it covers vp t / 2.
+  auto side = [J](double vp, double c) {
+    return vp >= c * c / J ? vp / c + c / J : 2.0 * std::sqrt(vp / J);
+  };
+  auto dist = [&](double vp) { return 0.5 * vp * (side(vp, A) + side(vp, B)); };
+  if (dist(V) <= d) return side(V, A) + side(V, B) + (d - dist(V)) / V;
+  // No cruise: the peak vp < V solves dist(vp) = d, dist increasing.
+  const double C = std::min(A, B), E = std::max(A, B);
+  double vp;
+  if (dist(C * C / J) >= d) {
+    vp = std::cbrt(0.25 * d * d * J);  // both triangles: 2 vp^1.5 / sqrt(J) = d
+  } else if (dist(E * E / J) <= d) {
+    // Both trapezoids: (1/A + 1/B) vp^2 / 2 + (A + B) vp / (2 J) = d.
+    const double qa = 0.5 * (1.0 / A + 1.0 / B), qb = 0.5 * (A + B) / J;
+    vp = 2.0 * d / (qb + std::sqrt(qb * qb + 4.0 * qa * d));
+  } else {
+    // Trapezoid on the weaker side, triangle on the other; with y = sqrt(vp):
+    // F(y) = y^4 / (2 C) + y^3 / sqrt(J) + y^2 C / (2 J) - d, convex and
+    // increasing for y > 0, so Newton from the bracket's upper end descends
+    // monotonically onto the root.
+    const double sJ = std::sqrt(J);
+    double y = E / sJ;
+    for (int it = 0; it < 60; ++it) {
+      const double y2 = y * y;
+      const double F = y2 * y2 / (2.0 * C) + y2 * y / sJ + y2 * C / (2.0 * J) - d;
+      const double dF = 2.0 * y2 * y / C + 3.0 * y2 / sJ + y * C / J;
+      const double step = F / dF;
+      y -= step;
+      if (!(std::abs(step) > 1e-15 * y)) break;
+    }
+    vp = y * y;
+  }
+  return side(vp, A) + side(vp, B);
+}
+
 bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLimits& l, double& T) {
+  if (s.v == 0.0 && s.a == 0.0 && target.v == 0.0 && target.a == 0.0) {
+    T = rest_to_rest_duration(target.p - s.p, l);
+    return true;
+  }
+  return minimum_duration_search(s, target, l, T);
+}
+
+bool minimum_duration_search(const AxisState& s, const AxisState& target, const AxisLimits& l,
+                             double& T) {
   const double D = target.p - s.p;
   const MaxContext hi(s, target.v, target.a, l);
   const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
@@ -471,14 +529,27 @@ ScalarSample AxisMotion::at(double t) const {
 
 double fixed_duration_motion(double T, const AxisState& s, const AxisState& target,
                              const AxisLimits& l, AxisMotion& out) {
-  if (!max_displacement_profile(T, s, target.v, target.a, l, out.upper) ||
-      !min_displacement_profile(T, s, target.v, target.a, l, out.lower)) {
-    return kInf;
+  const bool has_upper = max_displacement_profile(T, s, target.v, target.a, l, out.upper);
+  const bool has_lower = min_displacement_profile(T, s, target.v, target.a, l, out.lower);
+  if (!has_upper && !has_lower) return kInf;
+  if (!has_upper || !has_lower) {
+    // Only one shape of duration T exists: on the edge of a sliver of
+    // reachable durations (the velocity transfer's jump at the direct ramp,
+    // where a re-planned DoF that follows its ramp ends), within rounding of
+    // T. That profile alone is the motion; its end error is reported.
+    if (!has_upper) out.upper = out.lower;
+    out.weight = 1.0;
+    return std::abs(out.upper.p[out.upper.n] - target.p);
   }
   const double pu = out.upper.p[out.upper.n], pl = out.lower.p[out.lower.n];
   const double span = pu - pl;
+  // Any two admissible profiles blend; normally pu >= pl, but next to a
+  // sliver of reachable durations the maximiser's formulas can return a
+  // valid but non-extremal shape that ends below the minimiser (by ~1e-8).
+  // The same formula then still picks the blend, or the end nearer the
+  // target, for either order.
   double w = 1.0;
-  if (span > 0.0) w = std::clamp((target.p - pl) / span, 0.0, 1.0);
+  if (span != 0.0) w = std::clamp((target.p - pl) / span, 0.0, 1.0);
   out.weight = w;
   const double reached = w * pu + (1.0 - w) * pl;
   return std::abs(reached - target.p);

@@ -98,10 +98,30 @@ bool min_displacement_profile(double T, const AxisState& start, double vf, doubl
 bool feasible_durations(const AxisState& start, const AxisState& target, const AxisLimits& lim,
                         FeasibleDurations& out);
 
-/// Only the minimum duration (lo[0] of feasible_durations), found by walking
-/// the same grid and stopping at the first feasible cell. False if none.
+/// Only the minimum duration (lo[0] of feasible_durations), s. Rest-to-rest
+/// problems (v0 = a0 = vf = af = 0) use rest_to_rest_duration(); the others
+/// minimum_duration_search(). False if none was found.
 bool minimum_duration(const AxisState& start, const AxisState& target, const AxisLimits& lim,
                       double& T);
+
+/// The minimum duration of any problem by the grid walk of
+/// feasible_durations(), stopping at the first feasible cell. False if none.
+bool minimum_duration_search(const AxisState& start, const AxisState& target, const AxisLimits& lim,
+                             double& T);
+
+/// Closed-form minimum duration (s) of a rest-to-rest move by D (unit),
+/// asymmetric limits allowed. The time-optimal profile speeds up to a peak
+/// velocity vp under the acceleration limit of the direction of motion,
+/// possibly cruises at the velocity limit, and slows down under the
+/// opposite limit; each half is a trapezoid in acceleration (vp >= c^2 / J,
+/// lasting vp / c + c / J) or a triangle (2 sqrt(vp / J)) and covers vp
+/// times half its duration. With a cruise the duration is explicit;
+/// otherwise vp solves a cubic-root, quadratic or (one trapezoid, one
+/// triangle: only with asymmetric limits) a quartic equation in sqrt(vp),
+/// the last by a monotone Newton iteration. For a rest-to-rest DoF every
+/// duration from this one on is feasible (waiting at the start is allowed),
+/// so there are no blocked intervals.
+double rest_to_rest_duration(double D, const AxisLimits& lim);
 
 /// A position-controlled DoF over a fixed duration: the blend of the two
 /// extremal profiles (see the file comment). weight 1 uses `upper` alone.

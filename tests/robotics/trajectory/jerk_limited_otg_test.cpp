@@ -320,19 +320,25 @@ TEST_CASE("re-planning every 1 ms while following its own output reproduces the 
   CHECK(worst_end < 1e-8);
 }
 
-TEST_CASE("re-planning a time-synchronised motion every 1 ms stays valid and reaches the target") {
+TEST_CASE(
+    "re-planning a time-synchronised motion every 1 ms keeps its duration and reaches the target") {
   // Non-collinear DoFs: the non-limiting DoFs' blends are not unique, so the
-  // re-planned motion need not reproduce the one-shot plan; it must stay
-  // within the limits and end on the target. How often it keeps the one-shot
-  // duration is reported (near the end a non-limiting DoF's window can
-  // shrink below what the duration search resolves; see jerk_limited_otg.hpp).
+  // re-planned motion need not reproduce the one-shot plan's shape; it must
+  // stay within the limits, end on the target, and finish when the one-shot
+  // plan does (within the cycle). Near the end every DoF's feasible window
+  // shrinks to a sliver next to its minimum transfer time; a plan that
+  // jumps to a later duration there is the failure this test exists for
+  // (it hit about 2 in 100 motions before the end-of-motion handling in
+  // profile_solver.cpp), so the default count is large enough to catch a
+  // 1% rate with probability 1 - 0.99^300 = 95%; raise it with --count.
   Rng rng(ganglion::test::options().seed + 11);
-  const int problems = static_cast<int>(ganglion::test::count_or(200) / 20 + 8);
+  const int problems = static_cast<int>(ganglion::test::count_or(6000) / 20);
   int kept = 0;
   double worst_limit = 0, worst_end = 0;
   for (int k = 0; k < problems; ++k) {
+    const int n = 2 + k % 3;  // 2, 3 or 4 DoFs
     InputParameter<> in;
-    random_problem(rng, 3, in, true, false);
+    random_problem(rng, n, in, true, false);
     const InputParameter<> start = in;
     JerkLimitedOtg<> otg(0.001);
     Trajectory<> once;
@@ -342,7 +348,7 @@ TEST_CASE("re-planning a time-synchronised motion every 1 ms stays valid and rea
     Result r = Result::kWorking;
     while ((r = otg.update(in, out)) == Result::kWorking && cycles < 1000000) {
       ++cycles;
-      for (int i = 0; i < 3; ++i) {
+      for (int i = 0; i < n; ++i) {
         worst_limit = std::max({worst_limit, std::abs(out.new_velocity[i]) - in.max_velocity[i],
                                 std::abs(out.new_acceleration[i]) - in.max_acceleration[i],
                                 std::abs(out.new_jerk[i]) - in.max_jerk[i]});
@@ -353,10 +359,17 @@ TEST_CASE("re-planning a time-synchronised motion every 1 ms stays valid and rea
     InputParameter<>::Vector p, v, a;
     out.trajectory.at_time(out.trajectory.duration(), p, v, a);
     worst_end = std::max(worst_end, (p - start.target_position).cwiseAbs().maxCoeff());
-    if (std::abs(0.001 * (cycles + 1) - once.duration()) <= 0.0011) ++kept;
+    const double finished = 0.001 * (cycles + 1);
+    if (std::abs(finished - once.duration()) <= 0.001 + 1e-9) {
+      ++kept;
+    } else {
+      MESSAGE("problem " << k << " (" << n << " DoF): one-shot duration " << once.duration()
+                         << " s, re-planned motion finished at " << finished << " s");
+    }
   }
   MESSAGE("time-synchronised re-planning kept the one-shot duration in " << kept << " of "
                                                                          << problems);
+  CHECK(kept == problems);
   CHECK(worst_limit <= 1e-9);
   CHECK(worst_end <= 1e-8);
 }

@@ -207,3 +207,41 @@ TEST_CASE("full-state minimum time equals a brute-force search over switching ti
   CHECK(compared >= n - n / 100 - 1);
   CHECK(worst < 1e-6);
 }
+
+TEST_CASE("closed-form rest-to-rest duration equals the general duration search") {
+  // Asymmetric limits reach every branch of the closed form (cruise, two
+  // triangles, two trapezoids, one of each); the general search walks the
+  // extremal-profile grid and knows nothing of the closed form.
+  Rng rng(ganglion::test::options().seed + 22);
+  const auto n = ganglion::test::count_or(20000);
+  double worst = 0;
+  int mixed = 0;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    AxisLimits l;
+    l.vmax = rng.U(0.1, 12);
+    l.vmin = k % 2 == 0 ? -l.vmax : -rng.U(0.1, 12);
+    l.amax = rng.U(0.1, 12);
+    l.amin = k % 2 == 0 ? -l.amax : -rng.U(0.1, 12);
+    l.jmax = rng.U(0.1, 12);
+    const AxisState s{rng.U(-8, 8), 0, 0}, t{rng.U(-8, 8), 0, 0};
+    double searched = 0;
+    REQUIRE(minimum_duration_search(s, t, l, searched));
+    const double closed = rest_to_rest_duration(t.p - s.p, l);
+    worst = std::max(worst, std::abs(closed - searched) / (1 + searched));
+    // One trapezoid and one triangle (the Newton branch): the distance
+    // covered at peak velocity vp (either half: vp times half its duration)
+    // passes d between the two acceleration limits' vp = c^2 / J, below the
+    // velocity limit.
+    const double A = t.p > s.p ? l.amax : -l.amin, B = t.p > s.p ? -l.amin : l.amax;
+    const double V = t.p > s.p ? l.vmax : -l.vmin, J = l.jmax, d = std::abs(t.p - s.p);
+    auto half = [&](double vp, double c) {
+      return vp >= c * c / J ? vp / c + c / J : 2 * std::sqrt(vp / J);
+    };
+    auto dist = [&](double vp) { return vp * (half(vp, A) + half(vp, B)) / 2; };
+    const double v1 = std::min(A, B) * std::min(A, B) / J, v2 = std::max(A, B) * std::max(A, B) / J;
+    if (v1 < V && dist(v1) < d && dist(std::min(v2, V)) > d) ++mixed;
+  }
+  MESSAGE("worst relative difference: " << worst << "; one trapezoid, one triangle: " << mixed);
+  CHECK(worst < 1e-9);
+  CHECK(mixed > static_cast<int>(n / 100));
+}
