@@ -325,19 +325,18 @@ void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, dou
 // The earliest T in [a, b] with f(T) >= 0 and g(T) >= 0 (same conventions
 // as scan_intervals), walking the grid cell by cell and stopping at the
 // first cell where both sets overlap, so that finding a minimum duration
-// costs only the evaluations up to it.
+// costs only the evaluations up to it. f is evaluated at every grid point,
+// g only in cells where f is non-negative somewhere; first_feasible() below
+// calls it with the function that is negative at a in the role of f (f + g
+// = Pmax - Pmin >= 0, so at most one of them is negative anywhere).
 template <typename F, typename G>
-bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, double sf, double sg,
-                    double tol, double& T) {
+bool walk_feasible(F&& f, G&& g, double f0, double g0, double a, double b, double Tc, double tau,
+                   double sf, double sg, double tol, double& T) {
   const bool unbounded = std::isinf(b);
   const double end = unbounded ? std::max(a, Tc) : b;
   const double ftol = 1e-2 * tol;
-  double t0 = a, f0 = f(a), g0 = g(a);
+  double t0 = a;
   bool fin = f0 >= -tol, gin = g0 >= -tol;
-  if (fin && gin) {
-    T = a;
-    return true;
-  }
   double times[kGrid + 1];
   const int m = fill_grid(a, end, tau, times);
   auto neg_f = [&](double x) { return -f(x); };
@@ -389,6 +388,37 @@ bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, dou
   if (f0 < 0.0) T = std::max(T, end - f0 / sf);
   if (g0 < 0.0) T = std::max(T, end - g0 / sg);
   return std::isfinite(T);
+}
+
+template <typename F, typename G>
+bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, double sf, double sg,
+                    double tol, double& T) {
+  const double f0 = f(a), g0 = g(a);
+  if (f0 >= -tol && g0 >= -tol) {
+    T = a;
+    return true;
+  }
+  if (f0 >= -tol) return walk_feasible(g, f, g0, f0, a, b, Tc, tau, sg, sf, tol, T);
+  return walk_feasible(f, g, f0, g0, a, b, Tc, tau, sf, sg, tol, T);
+}
+
+// A lower bound on the time to cover d > 0 (unit) from velocity v0 with
+// a <= A and v <= V: no motion covers more than the integral of
+// min(V, v0 + A t), which first dips (v0 < 0) and then rises, so below its
+// crossing of d every duration falls short. Padded by rounding margins (a
+// validated state may exceed V by its tolerance).
+double reach_time(double d, double v0, double V, double A) {
+  V = V * (1.0 + 1e-9) + 1e-9;
+  const double t1 = std::max(0.0, (V - v0) / A);
+  const double d1 = t1 * (v0 + 0.5 * A * t1);
+  double t;
+  if (d <= d1) {
+    const double r = std::sqrt(std::max(0.0, v0 * v0 + 2.0 * A * d));
+    t = v0 > 0.0 ? 2.0 * d / (v0 + r) : (r - v0) / A;
+  } else {
+    t = t1 + (d - d1) / V;
+  }
+  return t * (1.0 - 1e-9);
 }
 
 }  // namespace
@@ -510,10 +540,15 @@ bool minimum_duration_search(const AxisState& s, const AxisState& target, const 
   };
   FeasibleDurations reach;
   if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
+  // No duration below `skip` can be feasible (see reach_time), so the walk
+  // starts there.
+  double skip = 0.0;
+  if (D > ptol) skip = reach_time(D - ptol, s.v, l.vmax, l.amax);
+  if (D < -ptol) skip = reach_time(-D - ptol, -s.v, -l.vmin, -l.amin);
   for (int k = 0; k < reach.count; ++k) {
-    if (first_feasible(f, g, reach.lo[k], reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, T)) {
-      return true;
-    }
+    if (reach.hi[k] < skip) continue;
+    const double a = std::max(reach.lo[k], skip);
+    if (first_feasible(f, g, a, reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, T)) return true;
   }
   return false;
 }
