@@ -434,6 +434,12 @@ int cmd_status(const Options& o, std::ostream& out) {
 }  // namespace
 
 int monitor_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  for (const std::string& a : args) {
+    if (a == "--help" || a == "-h") {
+      out << kUsage;
+      return 0;
+    }
+  }
   try {
     const Options o = parse(args);
     if (o.command == "list") return cmd_list(o, out);
