@@ -18,17 +18,9 @@ std::vector<ParamSpec> PdGravity::param_specs() {
 }
 
 void PdGravity::on_configure(const Params& params) {
-  const std::string& g = params.string("gravity");
-  if (g == "measured") {
-    gravity_ = GravityTerm::kMeasured;
-  } else if (g == "off") {
-    gravity_ = GravityTerm::kOff;
-  } else if (g == "desired") {
-    gravity_ = GravityTerm::kDesired;
-  } else {
-    throw ConfigError("parameter 'gravity' must be 'measured', 'off' or 'desired', found '" + g +
-                      "'");
-  }
+  constexpr GravityTerm kTerms[] = {GravityTerm::kMeasured, GravityTerm::kOff,
+                                    GravityTerm::kDesired};
+  gravity_ = kTerms[params.choice("gravity", {"measured", "off", "desired"})];
   model_ = load_model_param(params);
   const int n = model_.nq();
   kp_ = joint_gains(params, "kp", n, model_.name);

@@ -41,10 +41,7 @@ int frame_param(const Params& params, const Model& model) {
 }
 
 TaskSpace task_param(const Params& params) {
-  const std::string& task = params.string("task");
-  if (task == "pose") return TaskSpace::kPose;
-  if (task == "position") return TaskSpace::kPosition;
-  throw ConfigError("parameter 'task' must be 'pose' or 'position', found '" + task + "'");
+  return params.choice("task", {"pose", "position"}) == 0 ? TaskSpace::kPose : TaskSpace::kPosition;
 }
 
 TaskVector task_gains(const Params& params, const std::string& name, TaskSpace task) {

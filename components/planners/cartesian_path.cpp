@@ -53,18 +53,9 @@ std::vector<ParamSpec> CartesianPathPlanner::param_specs() {
 
 void CartesianPathPlanner::on_configure(const Params& params) {
   const std::string& p = params.string("profile");
-  if (p == "quintic") {
-    profile_ = Profile::quintic;
-  } else if (p == "trapezoid") {
-    profile_ = Profile::trapezoid;
-  } else if (p == "jerk_limited") {
-    profile_ = Profile::jerk_limited;
-  } else {
-    throw ConfigError(
-        "parameter 'profile' must be 'quintic', 'trapezoid' or 'jerk_limited', "
-        "found '" +
-        p + "'");
-  }
+  // Choices in the order of the Profile enumerators.
+  profile_ =
+      static_cast<Profile>(params.choice("profile", {"quintic", "trapezoid", "jerk_limited"}));
   const auto pos = params.reals("positions");
   const auto ori = params.reals("orientations");
   if (pos.empty() || pos.size() % 3 != 0) {

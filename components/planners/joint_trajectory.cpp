@@ -87,20 +87,9 @@ std::vector<ParamSpec> JointTrajectory::param_specs() {
 
 void JointTrajectory::on_configure(const Params& params) {
   const std::string& p = params.string("profile");
-  if (p == "quintic") {
-    profile_ = Profile::quintic;
-  } else if (p == "cubic_spline") {
-    profile_ = Profile::cubic_spline;
-  } else if (p == "trapezoid") {
-    profile_ = Profile::trapezoid;
-  } else if (p == "jerk_limited") {
-    profile_ = Profile::jerk_limited;
-  } else {
-    throw ConfigError(
-        "parameter 'profile' must be 'quintic', 'cubic_spline', 'trapezoid' or "
-        "'jerk_limited', found '" +
-        p + "'");
-  }
+  // Choices in the order of the Profile enumerators.
+  profile_ = static_cast<Profile>(
+      params.choice("profile", {"quintic", "cubic_spline", "trapezoid", "jerk_limited"}));
   std::unique_ptr<Model> model;
   const std::string& file = params.path("model");
   if (!file.empty()) {

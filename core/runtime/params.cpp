@@ -118,8 +118,22 @@ std::vector<double> Params::reals(const std::string& name,
   return *r;
 }
 
+std::size_t Params::choice(const std::string& name,
+                           std::initializer_list<const char*> choices) const {
+  const std::string& value = string(name);
+  std::size_t i = 0;
+  std::string list;
+  for (const char* c : choices) {
+    if (value == c) return i;
+    ++i;
+    list += std::string(i == 1 ? "" : i == choices.size() ? " or " : ", ") + "'" + c + "'";
+  }
+  throw ConfigError(owner_ + ": parameter '" + name + "' must be " + list + ", found '" + value +
+                    "'");
+}
+
 std::vector<std::string> Params::strings(const std::string& name,
-                                        std::optional<std::size_t> expected_size) const {
+                                         std::optional<std::size_t> expected_size) const {
   const ParamValue& v = get(name);
   const auto* r = std::get_if<std::vector<std::string>>(&v);
   if (r == nullptr) wrong_type(name, ParamType::string_vector);

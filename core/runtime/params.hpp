@@ -5,6 +5,7 @@
 /// name the component, the parameter, what was expected and what was found.
 
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
@@ -63,6 +64,10 @@ class Params {
   std::int64_t integer(const std::string& name) const;
   double real(const std::string& name) const;
   const std::string& string(const std::string& name) const;
+  /// A string parameter that must name one of `choices` (a mode, a profile);
+  /// returns its index. Throws ConfigError "<owner>: parameter 'p' must be
+  /// 'a', 'b' or 'c', found 'x'".
+  std::size_t choice(const std::string& name, std::initializer_list<const char*> choices) const;
   /// A path parameter (already resolved by the graph builder).
   const std::string& path(const std::string& name) const { return string(name); }
   /// A list of strings; if `expected_size` is given, its size must match.

@@ -90,3 +90,19 @@ TEST_CASE("edit distance and suggestions") {
         " (did you mean 'connections'?)");
   CHECK(did_you_mean("zzzzzz", {"connections"}).empty());
 }
+
+TEST_CASE("a choice parameter names one of its choices, or says which it may") {
+  Params p;
+  p.set_owner("component 'planner' (planners.x)");
+  p.set("profile", std::string("trapezoid"));
+  CHECK(p.choice("profile", {"quintic", "trapezoid", "jerk_limited"}) == 1);
+  p.set("profile", std::string("quintc"));
+  CHECK_THROWS_WITH_AS(p.choice("profile", {"quintic", "trapezoid", "jerk_limited"}),
+                       "component 'planner' (planners.x): parameter 'profile' must be 'quintic', "
+                       "'trapezoid' or 'jerk_limited', found 'quintc'",
+                       ConfigError);
+  CHECK_THROWS_WITH_AS(p.choice("profile", {"pose", "position"}),
+                       "component 'planner' (planners.x): parameter 'profile' must be 'pose' or "
+                       "'position', found 'quintc'",
+                       ConfigError);
+}
