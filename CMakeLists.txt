@@ -18,6 +18,10 @@ endif()
 option(GANGLION_BUILD_TESTS "Build the doctest suites" ON)
 option(GANGLION_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(GANGLION_BUILD_APPS "Build the command-line apps and demos" ON)
+# The bridges to other systems, each optional: without them the robotics
+# library, the runtime, the components and the CLI build and test alone.
+option(GANGLION_WITH_MUJOCO "Build the MuJoCo plugin (mujoco.robot), the Panda demo and the simulated tests" ON)
+option(GANGLION_WITH_DDS "Build the Cyclone DDS plugin (the dds service, ganglion monitor)" ON)
 set(GANGLION_SANITIZE "" CACHE STRING "Sanitizer build: '', 'thread' or 'address' (address+undefined)")
 
 include(GNUInstallDirs)

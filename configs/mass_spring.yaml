@@ -1,4 +1,4 @@
-# Seed 000's mass-spring-damper: a PD controller on a point mass, stepped
+# The mass-spring-damper (Ogata 2010): a PD controller on a point mass, stepped
 # from 0 to 0.1 m. kd = 2 zeta sqrt(kp m): here zeta = 1 (critical damping).
 #   ganglion run configs/mass_spring.yaml --deterministic --duration 3
 ganglion: 1

@@ -1,7 +1,8 @@
 # Plugins that bridge to other systems. (plugins/template is built out of
 # tree against the installed package, see tests in scripts/test.sh.)
-foreach(bridge mujoco dds)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bridge}/CMakeLists.txt)
-    add_subdirectory(${bridge})
-  endif()
-endforeach()
+if(GANGLION_WITH_MUJOCO)
+  add_subdirectory(mujoco)
+endif()
+if(GANGLION_WITH_DDS)
+  add_subdirectory(dds)
+endif()

@@ -29,11 +29,13 @@ cmake --build build/consumer -j"$JOBS"
 ./build/consumer/ganglion_consumer
 
 step "out-of-tree plugin template against the installed package"
-rm -rf plugins/template/build
-cmake -S plugins/template -B plugins/template/build -DCMAKE_PREFIX_PATH="$root/build/install-test" >/dev/null
-cmake --build plugins/template/build -j"$JOBS"
-build/install-test/bin/ganglion list --plugin-path plugins/template/build | grep -q "my.spring_damper"
-build/install-test/bin/ganglion run plugins/template/config.yaml --deterministic --duration 2
+# Built outside the source tree, so that a copy of plugins/template carries no CMake cache.
+rm -rf build/template
+cmake -S plugins/template -B build/template -DCMAKE_PREFIX_PATH="$root/build/install-test" >/dev/null
+cmake --build build/template -j"$JOBS"
+build/install-test/bin/ganglion list --plugin-path build/template | grep -q "^controllers.my_spring_damper "
+build/install-test/bin/ganglion run plugins/template/config.yaml --plugin-path build/template \
+    --deterministic --duration 3
 
 if [ "${SANITIZERS:-1}" != "0" ]; then
   step "ThreadSanitizer build (buffers, executors)"

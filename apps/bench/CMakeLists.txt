@@ -48,23 +48,27 @@ target_include_directories(ganglion-bench-dynamics PRIVATE
 target_compile_definitions(ganglion-bench-dynamics PRIVATE
   GANGLION_MODELS_DIR="${PROJECT_SOURCE_DIR}/configs/models")
 
-# Framework overhead in simulation: the Panda reach graph against a raw MuJoCo loop with the
-# same law written out by hand (raw MuJoCo the peer).
-find_package(mujoco REQUIRED)
-ganglion_add_benchmark(NAME ganglion-bench-sim
-  SOURCES sim_overhead_bench.cpp
-  LIBS ganglion::runtime ganglion::robotics mujoco::mujoco)
-target_compile_definitions(ganglion-bench-sim PRIVATE
-  GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
-add_dependencies(ganglion-bench-sim ganglion_mujoco ganglion_kinematics ganglion_planners
-  ganglion_controllers ganglion_actuators)
+if(GANGLION_WITH_MUJOCO)
+  # Framework overhead in simulation: the Panda reach graph against a raw MuJoCo loop with the
+  # same law written out by hand (raw MuJoCo the peer).
+  find_package(mujoco REQUIRED)
+  ganglion_add_benchmark(NAME ganglion-bench-sim
+    SOURCES sim_overhead_bench.cpp
+    LIBS ganglion::runtime ganglion::robotics mujoco::mujoco)
+  target_compile_definitions(ganglion-bench-sim PRIVATE
+    GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  add_dependencies(ganglion-bench-sim ganglion_mujoco ganglion_kinematics ganglion_planners
+    ganglion_controllers ganglion_actuators)
+endif()
 
-# DDS bridge: loss and latency to another process, against ddsperf ping/pong
-# (not Google Benchmark; see docs/benchmarks/dds.md).
-add_executable(ganglion-bench-dds dds_bench.cpp)
-target_link_libraries(ganglion-bench-dds PRIVATE
-  ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components)
-target_compile_definitions(ganglion-bench-dds PRIVATE
-  GANGLION_DDS_PEER="$<TARGET_FILE:ganglion-dds-peer>")
-add_dependencies(ganglion-bench-dds ganglion-dds-peer)
-ganglion_strict_warnings(ganglion-bench-dds)
+if(GANGLION_WITH_DDS)
+  # DDS bridge: loss and latency to another process, against ddsperf ping/pong
+  # (not Google Benchmark; see docs/benchmarks/dds.md).
+  add_executable(ganglion-bench-dds dds_bench.cpp)
+  target_link_libraries(ganglion-bench-dds PRIVATE
+    ganglion::dds_bridge ganglion::sim_components ganglion::controllers_components)
+  target_compile_definitions(ganglion-bench-dds PRIVATE
+    GANGLION_DDS_PEER="$<TARGET_FILE:ganglion-dds-peer>")
+  add_dependencies(ganglion-bench-dds ganglion-dds-peer)
+  ganglion_strict_warnings(ganglion-bench-dds)
+endif()

@@ -32,7 +32,7 @@ class Busy final : public Component {
   static constexpr const char* kType = "bench.busy";
   static constexpr const char* kDoc = "spins for busy_us per tick";
   static std::vector<ParamSpec> param_specs() {
-    return {{"busy_us", ParamType::real, 10.0, 0.0, 1e6, "us", "load per tick"}};
+    return {param::real("busy_us", 10.0).range(0.0, 1e6).unit("us").doc("load per tick")};
   }
 
  protected:
@@ -45,7 +45,7 @@ class Busy final : public Component {
     do {
       clock_gettime(CLOCK_MONOTONIC, &t);
     } while ((t.tv_sec - t0.tv_sec) * 1'000'000'000 + (t.tv_nsec - t0.tv_nsec) < busy_ns_);
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 
  private:

@@ -81,14 +81,14 @@ void reach_raw_mujoco(benchmark::State& state) {
   const double kp = 100, kd = 20, kp_n = 25, kd_n = 10;
   JointVector limit(n);
   for (int i = 0; i < n; ++i) limit[i] = model.joints[static_cast<std::size_t>(i)].limits.effort;
-  const trajectory::QuinticPolynomial s_of_t(0.0, kPathEnd, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
+  const QuinticPolynomial s_of_t(0.0, kPathEnd, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
 
   JointVector q(n), qd(n), tau0(n), tau(n);
   Eigen::Matrix<double, 6, 1> e, a, v_d, a_d, F;
   for (auto _ : state) {
     mj_resetDataKeyframe(m, d, key);
     mj_forward(m, d);
-    trajectory::CartesianPath path(goal, goal);
+    CartesianPath path(goal, goal);
     for (std::int64_t k = 0; k < kTicks; ++k) {
       for (int i = 0; i < n; ++i) {
         q[i] = d->qpos[i];
@@ -104,9 +104,9 @@ void reach_raw_mujoco(benchmark::State& state) {
         Pose start;
         start.position = T.translation();
         start.orientation = Eigen::Quaterniond(T.linear()).normalized();
-        path = trajectory::CartesianPath(start, goal);
+        path = CartesianPath(start, goal);
       }
-      const trajectory::CartesianState ref =
+      const CartesianState ref =
           path.at(s_of_t.sample(std::min(static_cast<double>(k) * kDt, kPathEnd)));
       // controllers.opspace_inverse_dynamics.
       operational_space(model, data, q, qd, frame, TaskSpace::kPose, os);

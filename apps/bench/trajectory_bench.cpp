@@ -22,7 +22,7 @@
 
 namespace {
 
-using namespace ganglion::trajectory;
+using namespace ganglion;
 
 constexpr int kProblems = 20000;
 

@@ -2,22 +2,24 @@
 #
 # ganglion-demo: the Panda's operational-space reach in MuJoCo (configs/panda/reach.yaml),
 # recorded, plotted and summarised.
-find_package(yaml-cpp REQUIRED)
-add_library(ganglion_demo_panda STATIC panda_reach.cpp)
-target_include_directories(ganglion_demo_panda PUBLIC ${PROJECT_SOURCE_DIR}/apps)
-target_link_libraries(ganglion_demo_panda PUBLIC ganglion::runtime ganglion::robotics
-  PRIVATE ganglion_cli yaml-cpp)
-target_compile_definitions(ganglion_demo_panda PRIVATE
-  GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
-add_dependencies(ganglion_demo_panda ganglion_mujoco ganglion_kinematics ganglion_planners
-  ganglion_controllers ganglion_actuators)
-ganglion_strict_warnings(ganglion_demo_panda)
+if(GANGLION_WITH_MUJOCO)
+  find_package(yaml-cpp REQUIRED)
+  add_library(ganglion_demo_panda STATIC panda_reach.cpp)
+  target_include_directories(ganglion_demo_panda PUBLIC ${PROJECT_SOURCE_DIR}/apps)
+  target_link_libraries(ganglion_demo_panda PUBLIC ganglion::runtime ganglion::robotics
+    PRIVATE ganglion_cli yaml-cpp)
+  target_compile_definitions(ganglion_demo_panda PRIVATE
+    GANGLION_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+  add_dependencies(ganglion_demo_panda ganglion_mujoco ganglion_kinematics ganglion_planners
+    ganglion_controllers ganglion_actuators)
+  ganglion_strict_warnings(ganglion_demo_panda)
 
-add_executable(ganglion-demo panda_reach_main.cpp)
-target_link_libraries(ganglion-demo PRIVATE ganglion_demo_panda)
-ganglion_strict_warnings(ganglion-demo)
+  add_executable(ganglion-demo panda_reach_main.cpp)
+  target_link_libraries(ganglion-demo PRIVATE ganglion_demo_panda)
+  ganglion_strict_warnings(ganglion-demo)
+endif()
 
-# ganglion-demo-mass-spring: seed 000's mass-spring-damper (configs/mass_spring.yaml) through
+# ganglion-demo-mass-spring: the mass-spring-damper (configs/mass_spring.yaml) through
 # the plugin loader, against the closed form.
 add_library(ganglion_demo_mass_spring STATIC mass_spring.cpp)
 target_include_directories(ganglion_demo_mass_spring PUBLIC ${PROJECT_SOURCE_DIR}/apps)

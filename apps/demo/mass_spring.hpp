@@ -1,6 +1,6 @@
 #pragma once
 /// @file mass_spring.hpp
-/// The mass-spring-damper demo of seed 000 as a ganglion graph:
+/// The mass-spring-damper demo (second-order error dynamics; Ogata 2010) as a ganglion graph:
 ///
 ///     planners.step --reference--> controllers.pd --effort--> sim.point_mass
 ///                                      ^                           |

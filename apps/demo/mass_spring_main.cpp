@@ -1,4 +1,4 @@
-// ganglion-demo-mass-spring: seed 000's mass-spring-damper. A PD controller on a point
+// ganglion-demo-mass-spring: the mass-spring-damper (Ogata 2010). A PD controller on a point
 // mass, stepped from 0 to 0.1 m, with the damping chosen for zeta = 1
 // (critical, d = 2 sqrt(k m)), 0.2 (under-damped) and 2 (over-damped).
 // Prints measured overshoot and 2% settling time next to the closed form.
@@ -13,7 +13,7 @@
 int main() {
   using namespace ganglion;
   std::printf(
-      "ganglion demo: mass-spring-damper (seed 000), m = 1 kg, k = 100 N/m, step 0.1 m\n"
+      "ganglion demo: mass-spring-damper, m = 1 kg, k = 100 N/m, step 0.1 m\n"
       "graph %s through the plugin loader, 1 kHz, deterministic executor\n\n",
       demo::default_config().c_str());
   std::printf("%6s %9s %9s | %10s %10s | %10s %10s %12s %8s\n", "zeta", "kd", "wn", "overshoot",

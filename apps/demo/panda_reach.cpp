@@ -118,7 +118,7 @@ PandaReachResult run_panda_reach(const PandaReachOptions& options) {
     if (c.name == "controller" && c.params.count("model")) {
       ParamSpec path;
       path.name = "model";
-      path.type = ParamType::path;
+      path.type = ParamType::kPath;
       const Model model = load_model_file(
           std::get<std::string>(convert_param(c.params.at("model"), path, c.name)));
       w.limits.resize(model.nq());

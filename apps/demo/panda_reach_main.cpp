@@ -1,6 +1,6 @@
 // ganglion-demo: the Panda in MuJoCo reaches a Cartesian goal under
 // operational-space inverse dynamics with a dynamically consistent
-// null-space posture (seed 000), in deterministic mode. Prints the final
+// null-space posture (Khatib 1987), in deterministic mode. Prints the final
 // errors, the peak effort and the speed, and writes the CSV and the plots
 // into an output folder (default out/panda-reach).
 //   ganglion-demo [--output DIR] [--duration S] [--set component.param=value]...

@@ -2,9 +2,9 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_library(ganglion_cli STATIC cli.cpp describe.cpp plot.cpp)
 target_include_directories(ganglion_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# `monitor` lives with the DDS plugin (the only code that includes Cyclone DDS).
-target_link_libraries(ganglion_cli PUBLIC ganglion::runtime PRIVATE Boost::program_options
-  ganglion::dds_monitor)
+# Commands of plugins (`monitor`, from the DDS plugin) are found at run time:
+# the program links neither Cyclone DDS nor MuJoCo.
+target_link_libraries(ganglion_cli PUBLIC ganglion::runtime PRIVATE Boost::program_options)
 ganglion_strict_warnings(ganglion_cli)
 
 add_executable(ganglion main.cpp)

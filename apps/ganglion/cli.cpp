@@ -1,10 +1,8 @@
 #include "cli.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
@@ -14,13 +12,12 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <thread>
 
-#include "monitor.hpp"
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/graph_builder.hpp"
 #include "runtime/graph_loader.hpp"
+#include "runtime/plugin_registry.hpp"
 #include "runtime/realtime_executor.hpp"
 #include "runtime/run.hpp"
 #include "runtime/run_view.hpp"
@@ -47,9 +44,23 @@ const char* kUsage =
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
     "  plot CSV     draw PNG figures of a recording (the record service's CSV)\n"
-    "  monitor ...  watch a DDS domain: list, echo TOPIC, status (see 'ganglion monitor --help')\n"
+    "%s"
     "\n"
     "'ganglion <command> --help' describes a command's options.\n";
+
+/// The usage, with the commands of the plugins on the standard search path
+/// (`monitor` comes with the DDS plugin).
+std::string usage_text(const PluginRegistry& registry) {
+  std::string plugin_commands;
+  for (const auto& [name, doc] : registry.commands()) {
+    std::string line = "  " + name;
+    line.resize(std::max<std::size_t>(line.size() + 1, 15), ' ');
+    plugin_commands += line + doc + "\n";
+  }
+  std::string text(kUsage);
+  text.replace(text.find("%s"), 2, plugin_commands);
+  return text;
+}
 
 /// A usage error: bad options for a command.
 struct UsageError : std::runtime_error {
@@ -148,32 +159,17 @@ int cmd_list(const std::vector<std::string>& args, std::ostream& out, std::ostre
   po::options_description options("list options");
   options.add_options()("help,h", "show this help")(
       "plugin-path", po::value<std::vector<std::string>>()->composing(),
-      "directory of plugins to list (repeatable; default: the standard plugin directories)");
+      "a directory of plugins to list besides the standard ones (repeatable)");
   const Parsed p = parse(args, options, {}, usage, out);
   if (p.help) return kOk;
   PluginRegistry registry;
+  // As for run and check: the given directories first, then the standard ones.
   std::vector<fs::path> dirs;
   for (const auto& d : list_of(p.vars, "plugin-path")) dirs.emplace_back(d);
-  if (dirs.empty()) dirs = registry.default_search_path();
-  int failures = 0;
-  for (const fs::path& dir : dirs) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      if (entry.path().extension() == ".so") files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      // Report a file that fails and list the rest; the exit code says so.
-      try {
-        registry.load(f);
-      } catch (const ConfigError& e) {
-        err << "ganglion list: " << e.what() << "\n";
-        ++failures;
-      }
-    }
-  }
+  for (const fs::path& d : registry.default_search_path()) dirs.push_back(d);
+  // Report a file that fails and list the rest; the exit code says so.
+  const std::vector<std::string> failures = registry.load_all(dirs);
+  for (const std::string& f : failures) err << "ganglion list: " << f << "\n";
   for (const LoadedPlugin& pl : registry.plugins()) {
     out << "plugin " << pl.name << " " << pl.version << " (" << pl.path.string() << ")\n";
   }
@@ -183,7 +179,7 @@ int cmd_list(const std::vector<std::string>& args, std::ostream& out, std::ostre
   for (const std::string& s : registry.service_names()) {
     out << "  " << s << ": — " << registry.service(s).doc << "\n";
   }
-  return failures == 0 ? kOk : kUserError;
+  return failures.empty() ? kOk : kUserError;
 }
 
 int cmd_plot(const std::vector<std::string>& args, std::ostream& out) {
@@ -216,16 +212,6 @@ void drain_logs(Graph& graph, std::ostream& err) {
           << "\n";
     }
   }
-}
-
-// Signal handling for real-time runs: the first SIGINT/SIGTERM asks the
-// executor to stop cleanly; a second one exits at once.
-std::atomic<RealtimeExecutor*> g_running{nullptr};
-std::atomic<int> g_signals{0};
-
-extern "C" void on_signal(int) {
-  if (g_signals.fetch_add(1) >= 1) _exit(130);
-  if (RealtimeExecutor* e = g_running.load()) e->request_stop();
 }
 
 struct Recording {
@@ -262,23 +248,10 @@ void drain(Graph& graph, std::vector<Recording>& recordings, std::ostream& err) 
   drain_logs(graph, err);
 }
 
-void poll_services(Graph& graph) {
-  for (const auto& s : graph.services()) s->poll();
-}
-
 void report_services(Graph& graph, std::ostream& out) {
   for (const auto& s : graph.services()) {
     for (const std::string& line : s->report()) out << "  " << line << "\n";
   }
-}
-
-void start_services(Graph& graph, const RunView& view) {
-  for (const auto& s : graph.services()) s->start(view);
-}
-
-void stop_services(Graph& graph, std::ostream& out) {
-  for (const auto& s : graph.services()) s->stop();
-  report_services(graph, out);
 }
 
 /// The progress line of a long deterministic run, on a terminal only.
@@ -304,9 +277,9 @@ class Progress {
 };
 
 OverrunPolicy parse_overrun(const std::string& s) {
-  if (s == "skip") return OverrunPolicy::skip;
-  if (s == "catch_up") return OverrunPolicy::catch_up;
-  if (s == "stop") return OverrunPolicy::stop;
+  if (s == "skip") return OverrunPolicy::kSkip;
+  if (s == "catch_up") return OverrunPolicy::kCatchUp;
+  if (s == "stop") return OverrunPolicy::kStop;
   throw UsageError("--overrun must be skip, catch_up or stop, got '" + s + "'");
 }
 
@@ -389,45 +362,17 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       return kUserError;
     }
   } else {
-    RealtimeExecutor exec(*graph, rt);
-    g_signals.store(0);
-    g_running.store(&exec);
-    struct sigaction sa {};
-    sa.sa_handler = &on_signal;
-    sigemptyset(&sa.sa_mask);
-    struct sigaction old_int {
-    }, old_term{};
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    exec.start();
-    const RealtimeRunView view(exec, *graph);
-    try {
-      start_services(*graph, view);
-    } catch (...) {
-      exec.stop();
-      g_running.store(nullptr);
-      throw;
-    }
-    for (const auto& w : exec.warnings()) err << "ganglion: warning: " << w << "\n";
-    while (!exec.stop_requested() && (total == 0 || exec.elapsed_ns() < total)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(
-          total == 0 ? 100
-                     : std::clamp<std::int64_t>((total - exec.elapsed_ns()) / 1'000'000, 1, 100)));
-      drain(*graph, recordings, err);
-      poll_services(*graph);
-    }
-    exec.stop();
-    g_running.store(nullptr);
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-    drain(*graph, recordings, err);
-    out << spec.file.string() << ": ran in real time for " << wall() << " s (overrun policy "
-        << to_string(rt.overrun) << ")\n"
-        << format_statistics(exec);
-    stop_services(*graph, out);
-    const std::string reason = exec.stop_reason();
-    if (!reason.empty()) {
-      err << "ganglion: run stopped: " << reason
+    const RealtimeRun run = run_realtime(
+        *graph, rt, total, [&](const RealtimeExecutor&) { drain(*graph, recordings, err); },
+        [&](const RealtimeExecutor& exec) {
+          for (const auto& w : exec.warnings()) err << "ganglion: warning: " << w << "\n";
+        });
+    out << spec.file.string() << ": ran in real time for " << run.wall_seconds
+        << " s (overrun policy " << to_string(rt.overrun) << ")\n"
+        << run.statistics;
+    report_services(*graph, out);
+    if (!run.stop_reason.empty()) {
+      err << "ganglion: run stopped: " << run.stop_reason
           << " (all components deactivated: the safe state)\n";
       return kUserError;
     }
@@ -443,15 +388,21 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 }  // namespace
 
 int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  // Plugins that provide commands stay loaded until main returns, after any
+  // exception from their code has been handled.
+  PluginRegistry commands;
+  auto load_commands = [&] { (void)commands.load_all({}); };
   if (argc < 2) {
-    err << kUsage;
+    load_commands();
+    err << usage_text(commands);
     return kUsageError;
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   try {
     if (command == "--help" || command == "-h" || command == "help") {
-      out << kUsage;
+      load_commands();
+      out << usage_text(commands);
       return kOk;
     }
     if (command == "run") return cmd_run(args, out, err);
@@ -459,8 +410,9 @@ int main(int argc, const char* const* argv, std::ostream& out, std::ostream& err
     if (command == "list") return cmd_list(args, out, err);
     if (command == "graph") return cmd_graph(args, out);
     if (command == "plot") return cmd_plot(args, out);
-    if (command == "monitor") return dds::monitor_main(args, out, err);
-    err << "ganglion: unknown command '" << command << "'\n" << kUsage;
+    load_commands();
+    if (commands.has_command(command)) return commands.run_command(command, args, out, err);
+    err << "ganglion: unknown command '" << command << "'\n" << usage_text(commands);
     return kUsageError;
   } catch (const UsageError& e) {
     err << "ganglion " << command << ": " << e.what() << "\n";

@@ -4,11 +4,35 @@
 #include <map>
 #include <ostream>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include "cli.hpp"
 #include "runtime/component.hpp"
 
 namespace ganglion::cli {
+
+namespace {
+
+/// The range of a parameter as `list` prints it: " in [a, b]", or " >= a" /
+/// " <= b" when one end is unbounded (infinite), or nothing when both are.
+/// Only numbers have a range (int, real, and each entry of a real[]): the
+/// min and max of a bool, string or path mean nothing and are not printed.
+std::string range_text(const ParamSpec& s) {
+  if (!s.has_range()) return "";
+  const bool low = std::isfinite(s.min), high = std::isfinite(s.max);
+  std::ostringstream r;
+  if (low && high) {
+    r << " in [" << s.min << ", " << s.max << "]";
+  } else if (low) {
+    r << " >= " << s.min;
+  } else if (high) {
+    r << " <= " << s.max;
+  }
+  return r.str();
+}
+
+}  // namespace
 
 void print_types(const PluginRegistry& registry, std::ostream& out) {
   for (const std::string& name : registry.type_names()) {
@@ -17,9 +41,9 @@ void print_types(const PluginRegistry& registry, std::ostream& out) {
     // Ports are members: make one (unconfigured) instance to read them.
     const std::unique_ptr<Component> c = t.factory();
     for (const PortBase* p : c->ports()) {
-      out << "  " << (p->direction() == PortDirection::input ? "in  " : "out ") << p->name() << ": "
+      out << "  " << (p->direction() == PortDirection::kInput ? "in  " : "out ") << p->name() << ": "
           << p->type_name();
-      if (p->direction() == PortDirection::input) {
+      if (p->direction() == PortDirection::kInput) {
         const auto& o = static_cast<const InputBase*>(p)->options();
         if (!o.required) out << " (optional)";
         if (!o.feedthrough) out << " (no feedthrough)";
@@ -29,9 +53,7 @@ void print_types(const PluginRegistry& registry, std::ostream& out) {
     for (const ParamSpec& s : t.params) {
       out << "  param " << s.name << ": " << to_string(s.type);
       out << (s.default_value ? " = " + to_string(*s.default_value) : std::string(" (required)"));
-      if (std::isfinite(s.min) || std::isfinite(s.max)) {
-        out << " in [" << s.min << ", " << s.max << "]";
-      }
+      out << range_text(s);
       if (!s.unit.empty()) out << " " << s.unit;
       out << " — " << s.doc << "\n";
     }
@@ -87,10 +109,10 @@ void print_dot(const GraphSpec& spec, std::ostream& out) {
     const auto a = c.from.rfind('.');
     const auto b = c.to.rfind('.');
     std::string label = c.from.substr(a + 1) + " -> " + c.to.substr(b + 1);
-    if (c.options.policy != ConnectionPolicy::latest) label += " [" + to_string(c.options) + "]";
+    if (c.options.policy != ConnectionPolicy::kLatest) label += " [" + to_string(c.options) + "]";
     out << "  " << quoted(c.from.substr(0, a)) << " -> " << quoted(c.to.substr(0, b))
         << " [label=" << quoted(label)
-        << (c.options.policy == ConnectionPolicy::delay ? ", style=dashed" : "") << "];\n";
+        << (c.options.policy == ConnectionPolicy::kDelay ? ", style=dashed" : "") << "];\n";
   }
   out << "  subgraph cluster_threads {\n    label=\"threads\"; style=dotted;\n";
   for (const auto& t : spec.threads) {

@@ -35,15 +35,17 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-std::vector<PortColumns> parse_header(const std::string& header) {
+/// The ports of a header row, in either layout (see plot.hpp): a `record:`
+/// section's `<component>.<port>.<field>[i]`, or `--record`'s bare
+/// `<field>[i]` of one port, which is given the name `single_port`.
+std::vector<PortColumns> parse_header(const std::string& header, const std::string& single_port) {
   std::vector<PortColumns> ports;
   const auto cells = split(header);
   for (std::size_t c = 1; c < cells.size(); ++c) {
     const std::string& name = cells[c];
     const auto dot = name.rfind('.');
-    if (dot == std::string::npos) continue;
-    const std::string port = name.substr(0, dot);
-    std::string field = name.substr(dot + 1);
+    const std::string port = dot == std::string::npos ? single_port : name.substr(0, dot);
+    std::string field = dot == std::string::npos ? name : name.substr(dot + 1);
     int index = 0;
     if (const auto br = field.find('['); br != std::string::npos) {
       index = std::atoi(field.c_str() + br + 1);
@@ -101,7 +103,8 @@ PlotResult plot_csv(const fs::path& csv, const fs::path& out_dir) {
     throw std::runtime_error("plot: '" + csv.string() +
                              "' is not a recording: expected a header starting with 't,'");
   }
-  const std::vector<PortColumns> ports = parse_header(header);
+  // A --record file holds one port; its legend is the file's name.
+  const std::vector<PortColumns> ports = parse_header(header, csv.stem().string());
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   const std::string data = fs::absolute(csv).string();

@@ -1,10 +1,12 @@
 #pragma once
 /// @file plot.hpp
-/// `ganglion plot RUN.csv`: PNG figures of a recording (the `record`
-/// service's CSV), drawn by gnuplot.
+/// `ganglion plot RUN.csv`: PNG figures of a recording, drawn by gnuplot.
 ///
-/// Columns are grouped by what they are, from the header names
-/// `<component>.<port>.<field>[i]`:
+/// Both recordings plot: the `record:` section's CSV (header
+/// `t,<component>.<port>.seq,<component>.<port>.<field>[i],...`, any number
+/// of ports) and `ganglion run --record component.port=FILE.csv`'s (header
+/// `t,seq,<field>[i],...`, one port, named after the file in the legends).
+/// Columns are grouped by what they are, from their field names:
 ///   joints.png   q[i] of every port, one panel per joint: measured states
 ///                (ports with qdot but no qddot: JointState) solid, references
 ///                (ports with qddot: JointCommand) dashed

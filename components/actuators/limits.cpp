@@ -1,4 +1,5 @@
 #include "actuators/limits.hpp"
+#include "robotics/math/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,6 @@
 namespace ganglion::components {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A per-joint parameter of 1 entry (for every joint) or n entries.
 JointVector per_joint(const Params& params, const std::string& name, int n) {
@@ -29,16 +29,25 @@ JointVector per_joint(const Params& params, const std::string& name, int n) {
 
 std::vector<ParamSpec> Limits::param_specs() {
   return {
-      {"model", ParamType::path, std::string(""), -kInf, kInf, "",
-       "robot model (.urdf or DH .yaml): effort limits and g(q) for the hold; '' for none"},
-      {"effort_limit", ParamType::real_vector, std::vector<double>{}, 0.0, kInf, "N*m or N",
-       "effort limit per joint (n entries; with a model the smaller limit applies)"},
-      {"hold_kp", ParamType::real_vector, std::vector<double>{0.0}, 0.0, 1e9, "N*m/rad or N/m",
-       "hold stiffness towards the trip position (1 entry for all joints, or n)"},
-      {"hold_kd", ParamType::real_vector, std::vector<double>{5.0}, 0.0, 1e9, "N*m*s/rad or N*s/m",
-       "hold damping (1 entry for all joints, or n); stable only for hold_kd * period < 2 M_ii"},
-      {"command_timeout", ParamType::real, 0.05, 0.0, 1e6, "s",
-       "trip when the command is older than this (0: never)"},
+      param::path("model", "")
+          .doc("robot model (.urdf or DH .yaml): effort limits and g(q) for the hold; '' for none"),
+      param::real_vector("effort_limit", {})
+          .min(0.0)
+          .unit("N*m or N")
+          .doc("effort limit per joint (n entries; with a model the smaller limit applies)"),
+      param::real_vector("hold_kp", {0.0})
+          .range(0.0, 1e9)
+          .unit("N*m/rad or N/m")
+          .doc("hold stiffness towards the trip position (1 entry for all joints, or n)"),
+      param::real_vector("hold_kd", {5.0})
+          .range(0.0, 1e9)
+          .unit("N*m*s/rad or N*s/m")
+          .doc("hold damping (1 entry for all joints, or n); stable only for hold_kd * period < 2 "
+               "M_ii"),
+      param::real("command_timeout", 0.05)
+          .range(0.0, 1e6)
+          .unit("s")
+          .doc("trip when the command is older than this (0: never)"),
   };
 }
 
@@ -103,7 +112,7 @@ void Limits::trip(const char* reason) noexcept {
   tripped_ = true;
   std::strncpy(reason_, reason, sizeof(reason_) - 1);
   reason_[sizeof(reason_) - 1] = '\0';
-  log(LogLevel::warning, "tripped: %s; holding", reason_);
+  log(LogLevel::kWarning, "tripped: %s; holding", reason_);
 }
 
 void Limits::write_hold(const JointState* s) noexcept {
@@ -146,7 +155,7 @@ UpdateStatus Limits::update(const Tick&) noexcept {
     write_hold(s);
     status.write(
         static_cast<std::int64_t>(tripped_ ? ActuatorStatus::kTripped : ActuatorStatus::kWaiting));
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 
   // Pass the command through, clamped.
@@ -158,7 +167,7 @@ UpdateStatus Limits::update(const Tick&) noexcept {
   effort.commit();
   status.write(
       static_cast<std::int64_t>(clamped ? ActuatorStatus::kClamped : ActuatorStatus::kPassing));
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

@@ -1,21 +1,15 @@
 #pragma once
 /// @file opspace_inverse_dynamics.hpp
 /// controllers.opspace_inverse_dynamics: operational-space inverse dynamics
-/// with a dynamically consistent null-space posture task (seed 000 "task-space
-/// inverse dynamics" and "redundancy resolution"; Khatib 1995; seed 004 sec. 6.5).
+/// with a dynamically consistent null-space posture task (task-space inverse
+/// dynamics and redundancy resolution, Khatib 1987; Khatib 1995; the RRP course
+/// report, sec. 6.5).
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
-#include "controllers/task_inputs.hpp"
+#include "common/task_controller.hpp"
 #include "robotics/dynamics/operational_space.hpp"
-#include "robotics/model/data.hpp"
-#include "robotics/model/model.hpp"
-#include "robotics/types/joint_command.hpp"
-#include "robotics/types/joint_state.hpp"
-#include "robotics/types/spatial.hpp"
-#include "runtime/component.hpp"
 
 namespace ganglion::components {
 
@@ -35,7 +29,7 @@ namespace ganglion::components {
 /// the task error obeys e'' + Kd e' + Kp e = 0 per axis: the gains are
 /// accelerations per unit error (1/s^2, 1/s).
 ///
-/// Why tau_0 = M qdd_0 + h (seed 000's posture task) and not M qdd_0 alone:
+/// Why tau_0 = M qdd_0 + h (the null-space posture task) and not M qdd_0 alone:
 /// J^T F compensates only the task-space part J^T Jbar^T h of h, and
 /// P h = h - J^T Jbar^T h is the rest, so J^T F + P tau_0 = J^T Lambda (a* -
 /// Jdot qdot) + h + P M qdd_0 cancels gravity and Coriolis in the null space
@@ -46,21 +40,14 @@ namespace ganglion::components {
 /// joints, which is always singular: use task "position" on the RRP robot)
 /// Lambda is damped (operational_space.hpp); the component counts the ticks
 /// with damping (damped_ticks()) and logs a warning each time damping sets in.
-/// Until a reference arrives, holds the pose of the first tick. A state of
-/// the wrong size or not finite, or a bad reference, is a fault.
-class OpspaceInverseDynamics final : public Component {
+/// The set-point, its hold and reference_timeout, and the faults are
+/// TaskController's (common/task_controller.hpp).
+class OpspaceInverseDynamics final : public TaskController {
  public:
   static constexpr const char* kType = "controllers.opspace_inverse_dynamics";
   static constexpr const char* kDoc =
       "operational-space inverse dynamics, tau = J^T (Lambda a* + eta) + P (M qdd_posture + h)";
   static std::vector<ParamSpec> param_specs();
-
-  Input<JointState> state{this, "state", "measured joint state (n = model joints)"};
-  Input<CartesianCommand> reference{this,
-                                    "reference",
-                                    "desired pose, twist and acceleration of the frame, base frame",
-                                    {.required = false}};
-  Output<JointEffort> effort{this, "effort", "commanded joint efforts (n), N*m or N"};
 
   /// Ticks in which Lambda was damped since activation.
   std::uint64_t damped_ticks() const { return damped_ticks_; }
@@ -68,18 +55,12 @@ class OpspaceInverseDynamics final : public Component {
   double last_damping() const { return os_.damping; }
 
  protected:
-  void on_configure(const Params& params) override;
+  void configure_law(const Params& params) override;
   void on_activate() override;
-  UpdateStatus update(const Tick& tick) noexcept override;
+  bool control(const Tick& tick, const JointState& s, JointVector& tau) noexcept override;
 
  private:
-  Model model_;
-  std::unique_ptr<Data> data_;  // sized at configure
   OperationalSpace os_;
-  int frame_ = -1;
-  TaskSpace task_ = TaskSpace::kPose;
-  TaskVector kp_;            // (m), 1/s^2
-  TaskVector kd_;            // (m), 1/s
   JointVector posture_;      // q_posture (n), rad or m
   double posture_kp_ = 0.0;  // 1/s^2
   double posture_kd_ = 0.0;  // 1/s
@@ -90,7 +71,6 @@ class OpspaceInverseDynamics final : public Component {
   JointVector tau0_;  // (n)
   std::uint64_t damped_ticks_ = 0;
   bool damped_ = false;
-  TaskSetpoint setpoint_;
 };
 
 }  // namespace ganglion::components

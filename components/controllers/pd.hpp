@@ -1,12 +1,10 @@
 #pragma once
 /// @file pd.hpp
-/// controllers.pd: joint-space PD law with feed-forward effort (seed 002).
+/// controllers.pd: joint-space PD law with feed-forward effort (Siciliano et al. 2009, ch. 8).
 
 #include <vector>
 
-#include "robotics/types/joint_command.hpp"
-#include "robotics/types/joint_state.hpp"
-#include "runtime/component.hpp"
+#include "common/joint_controller.hpp"
 
 namespace ganglion::components {
 
@@ -18,29 +16,21 @@ namespace ganglion::components {
 /// until a newer reference arrives. A state or reference of the wrong size, or a
 /// non-finite one, is a fault; the controller then stops publishing and the
 /// actuator downstream sees a stale effort.
-class Pd final : public Component {
+class Pd final : public JointController {
  public:
   static constexpr const char* kType = "controllers.pd";
   static constexpr const char* kDoc =
       "joint PD: tau = kp (q_ref - q) + kd (qdot_ref - qdot) + tau_ff";
   static std::vector<ParamSpec> param_specs();
 
-  Input<JointState> state{this, "state", "measured joint state (n)"};
-  Input<JointCommand> reference{
-      this, "reference", "desired q, qdot and feed-forward effort (n)", {.required = false}};
-  Output<JointEffort> effort{this, "effort", "commanded joint efforts (n), N*m or N"};
-
  protected:
   void on_configure(const Params& params) override;
-  void on_activate() override;
-  UpdateStatus update(const Tick& tick) noexcept override;
+  void control(const Tick& tick, const JointState& s, const JointCommand& r,
+               JointVector& tau) noexcept override;
 
  private:
-  JointVector kp_;      // proportional gains (n), N*m/rad or N/m
-  JointVector kd_;      // derivative gains (n), N*m*s/rad or N*s/m
-  JointVector hold_q_;  // position held until a (fresh) reference arrives (n)
-  bool holding_ = false;
-  std::int64_t timeout_ns_ = 0;  // reference_timeout, ns (0: a reference never goes stale)
+  JointVector kp_;  // proportional gains (n), N*m/rad or N/m
+  JointVector kd_;  // derivative gains (n), N*m*s/rad or N*s/m
 };
 
 }  // namespace ganglion::components

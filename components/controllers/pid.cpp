@@ -1,65 +1,56 @@
 #include "controllers/pid.hpp"
 
 #include <algorithm>
-#include <limits>
 
-#include "runtime/errors.hpp"
+#include "common/model_params.hpp"
+#include "robotics/math/constants.hpp"
 
 namespace ganglion::components {
 
 std::vector<ParamSpec> Pid::param_specs() {
-  const double inf = std::numeric_limits<double>::infinity();
   return {
-      {"kp", ParamType::real_vector, std::nullopt, 0.0, 1e9, "N*m/rad or N/m",
-       "proportional gain per joint; its length sets n"},
-      {"ki", ParamType::real_vector, std::nullopt, 0.0, 1e9, "N*m/(rad*s) or N/(m*s)",
-       "integral gain per joint (n entries)"},
-      {"kd", ParamType::real_vector, std::nullopt, 0.0, 1e9, "N*m*s/rad or N*s/m",
-       "derivative gain per joint (n entries)"},
-      {"effort_limit", ParamType::real_vector, std::vector<double>{}, 0.0, inf, "N*m or N",
-       "output and integral bound per joint (n entries; empty: unbounded)"},
+      param::real_vector("kp")
+          .range(0.0, 1e9)
+          .unit("N*m/rad or N/m")
+          .doc("proportional gain per joint; its length sets n"),
+      param::real_vector("ki")
+          .range(0.0, 1e9)
+          .unit("N*m/(rad*s) or N/(m*s)")
+          .doc("integral gain per joint (n entries)"),
+      param::real_vector("kd")
+          .range(0.0, 1e9)
+          .unit("N*m*s/rad or N*s/m")
+          .doc("derivative gain per joint (n entries)"),
+      param::real_vector("effort_limit", {})
+          .min(0.0)
+          .unit("N*m or N")
+          .doc("output and integral bound per joint (n entries; empty: unbounded)"),
+      reference_timeout_param(),
   };
 }
 
 void Pid::on_configure(const Params& params) {
-  const auto kp = params.reals("kp");
-  if (kp.empty() || kp.size() > static_cast<std::size_t>(kMaxJoints)) {
-    throw ConfigError("parameter 'kp' must have 1.." + std::to_string(kMaxJoints) +
-                      " entries, found " + std::to_string(kp.size()));
-  }
-  const int n = static_cast<int>(kp.size());
-  const auto ki = params.reals("ki", kp.size());
-  const auto kd = params.reals("kd", kp.size());
-  const auto limit = params.reals("effort_limit");
-  if (!limit.empty() && limit.size() != kp.size()) {
-    throw ConfigError("parameter 'effort_limit' has " + std::to_string(limit.size()) +
-                      " entries, expected " + std::to_string(n) + " (one per joint) or none");
-  }
-  kp_ = Eigen::Map<const Eigen::VectorXd>(kp.data(), n);
-  ki_ = Eigen::Map<const Eigen::VectorXd>(ki.data(), n);
-  kd_ = Eigen::Map<const Eigen::VectorXd>(kd.data(), n);
-  if (limit.empty()) {
-    limit_.setConstant(n, std::numeric_limits<double>::infinity());
+  kp_ = joint_count_param(params, "kp");
+  const int n = static_cast<int>(kp_.size());
+  ki_ = joint_vector_param(params, "ki", n);
+  kd_ = joint_vector_param(params, "kd", n);
+  if (params.reals("effort_limit").empty()) {
+    limit_.setConstant(n, kInf);
   } else {
-    limit_ = Eigen::Map<const Eigen::VectorXd>(limit.data(), n);
+    limit_ = joint_vector_param(params, "effort_limit", n);
   }
   z_.setZero(n);
-  setpoint_.resize(n);
+  configure_setpoint(params, n);
 }
 
 void Pid::on_activate() {
+  JointController::on_activate();
   z_.setZero();
-  setpoint_.reset();
 }
 
-UpdateStatus Pid::update(const Tick& tick) noexcept {
-  if (!state.has_value()) return UpdateStatus::ok;  // nothing measured yet
-  if (!setpoint_.read(*this, state, reference)) return UpdateStatus::fault;
-  const JointState& s = state.value();
-  const JointCommand& r = setpoint_.setpoint();
+void Pid::control(const Tick& tick, const JointState& s, const JointCommand& r,
+                  JointVector& tau) noexcept {
   const double dt = tick.period();
-  JointEffort& out = effort.value();
-  out.tau.resize(kp_.size());
   for (int i = 0; i < kp_.size(); ++i) {
     const double e = r.q[i] - s.q[i];
     const double pd = kp_[i] * e + kd_[i] * (r.qdot[i] - s.qdot[i]) + r.effort[i];
@@ -68,9 +59,8 @@ UpdateStatus Pid::update(const Tick& tick) noexcept {
     const double u = pd + z;
     const bool winding_up = (u > limit_[i] && e > 0.0) || (u < -limit_[i] && e < 0.0);
     if (!winding_up) z_[i] = std::clamp(z, -limit_[i], limit_[i]);
-    out.tau[i] = std::clamp(pd + z_[i], -limit_[i], limit_[i]);
+    tau[i] = std::clamp(pd + z_[i], -limit_[i], limit_[i]);
   }
-  return publish_effort(*this, effort);
 }
 
 }  // namespace ganglion::components

@@ -1,14 +1,11 @@
 #pragma once
 /// @file pid.hpp
-/// controllers.pid: joint-space PID with integrator clamping (seed 002,
-/// "Note on PID control").
+/// controllers.pid: joint-space PID with integrator clamping (Spong et al. 2006,
+/// ch. 6).
 
 #include <vector>
 
-#include "controllers/joint_inputs.hpp"
-#include "robotics/types/joint_command.hpp"
-#include "robotics/types/joint_state.hpp"
-#include "runtime/component.hpp"
+#include "common/joint_controller.hpp"
 
 namespace ganglion::components {
 
@@ -28,18 +25,12 @@ namespace ganglion::components {
 ///
 /// Until a reference arrives, holds the first measured position. A state or
 /// reference of the wrong size, or a non-finite one, is a fault.
-class Pid final : public Component {
+class Pid final : public JointController {
  public:
   static constexpr const char* kType = "controllers.pid";
   static constexpr const char* kDoc =
       "joint PID with integrator clamping: tau = clamp(kp e + kd edot + ki int e + tau_ff)";
   static std::vector<ParamSpec> param_specs();
-
-  Input<JointState> state{this, "state", "measured joint state (n)"};
-  Input<JointCommand> reference{
-      this, "reference", "desired q, qdot and feed-forward effort (n)", {.required = false}};
-  Output<JointEffort> effort{this, "effort",
-                             "commanded joint efforts (n), N*m or N, within effort_limit"};
 
   /// The integral term z (n), N*m or N (for tests and monitors).
   const JointVector& integral() const { return z_; }
@@ -47,7 +38,8 @@ class Pid final : public Component {
  protected:
   void on_configure(const Params& params) override;
   void on_activate() override;
-  UpdateStatus update(const Tick& tick) noexcept override;
+  void control(const Tick& tick, const JointState& s, const JointCommand& r,
+               JointVector& tau) noexcept override;
 
  private:
   JointVector kp_;     // proportional gains (n), N*m/rad or N/m
@@ -55,7 +47,6 @@ class Pid final : public Component {
   JointVector kd_;     // derivative gains (n), N*m*s/rad or N*s/m
   JointVector limit_;  // effort limits (n), N*m or N (may be +inf)
   JointVector z_;      // integral term (n), N*m or N
-  JointSetpoint setpoint_;
 };
 
 }  // namespace ganglion::components

@@ -8,8 +8,10 @@ namespace ganglion::components {
 
 std::vector<ParamSpec> VelocityEstimator::param_specs() {
   return {
-      {"cutoff_hz", ParamType::real, std::nullopt, 1e-6, 1e9, "Hz",
-       "-3 dB frequency f_c of the low-pass after the difference; tau = 1 / (2 pi f_c)"},
+      param::real("cutoff_hz")
+          .range(1e-6, 1e9)
+          .unit("Hz")
+          .doc("-3 dB frequency f_c of the low-pass after the difference; tau = 1 / (2 pi f_c)"),
   };
 }
 
@@ -26,13 +28,13 @@ void VelocityEstimator::on_activate() {
 }
 
 UpdateStatus VelocityEstimator::update(const Tick&) noexcept {
-  if (!state.is_fresh()) return UpdateStatus::ok;
+  if (!state.is_fresh()) return UpdateStatus::kOk;
   const Sample<JointState>& s = state.sample();
   const JointState& in = s.value;
   const int n = in.size();
   if (!in.q.allFinite()) {
     fault("state q is not finite");
-    return UpdateStatus::fault;
+    return UpdateStatus::kFault;
   }
   if (!primed_) {
     last_q_ = in.q;
@@ -41,11 +43,11 @@ UpdateStatus VelocityEstimator::update(const Tick&) noexcept {
   } else {
     if (n != last_q_.size()) {
       fault("state changed its number of joints");
-      return UpdateStatus::fault;
+      return UpdateStatus::kFault;
     }
     if (s.stamp_ns <= last_ns_) {
       fault("state stamp did not advance");
-      return UpdateStatus::fault;
+      return UpdateStatus::kFault;
     }
     const double dt = static_cast<double>(s.stamp_ns - last_ns_) * 1e-9;
     const double a = tau_ / (tau_ + dt);
@@ -62,7 +64,7 @@ UpdateStatus VelocityEstimator::update(const Tick&) noexcept {
   out.effort = in.effort;
   if (out.effort.size() != n) out.effort.setZero(n);
   estimate.commit();
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

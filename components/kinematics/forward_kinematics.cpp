@@ -10,19 +10,15 @@
 
 namespace ganglion::components {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+namespace {}  // namespace
 
 ForwardKinematics::ForwardKinematics() = default;
 ForwardKinematics::~ForwardKinematics() = default;
 
 std::vector<ParamSpec> ForwardKinematics::param_specs() {
   return {
-      {"model", ParamType::path, std::nullopt, -kInf, kInf, "",
-       "robot model file: URDF (.urdf) or DH table (.yaml)"},
-      {"frame", ParamType::string, std::nullopt, -kInf, kInf, "",
-       "name of the model frame to publish (e.g. 'flange')"},
+      param::path("model").doc("robot model file: URDF (.urdf) or DH table (.yaml)"),
+      param::string("frame").doc("name of the model frame to publish (e.g. 'flange')"),
   };
 }
 
@@ -47,16 +43,16 @@ void ForwardKinematics::on_configure(const Params& params) {
 }
 
 UpdateStatus ForwardKinematics::update(const Tick&) noexcept {
-  if (!state.is_fresh()) return UpdateStatus::ok;
+  if (!state.is_fresh()) return UpdateStatus::kOk;
   const JointState& s = state.value();
   const int n = model_->nq();
   if (s.size() != n || s.qdot.size() != n) {
     fault("state has the wrong number of joints for the model");
-    return UpdateStatus::fault;
+    return UpdateStatus::kFault;
   }
   if (!s.q.allFinite() || !s.qdot.allFinite()) {
     fault("state is not finite");
-    return UpdateStatus::fault;
+    return UpdateStatus::kFault;
   }
   const Eigen::Isometry3d& T = frame_forward_kinematics(*model_, *data_, s.q, frame_);
   Pose& p = pose.value();
@@ -69,7 +65,7 @@ UpdateStatus ForwardKinematics::update(const Tick&) noexcept {
   v.linear.noalias() = J.topRows<3>() * s.qdot;
   v.angular.noalias() = J.bottomRows<3>() * s.qdot;
   twist.commit();
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

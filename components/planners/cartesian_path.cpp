@@ -9,9 +9,7 @@
 
 namespace ganglion::components {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+namespace {}  // namespace
 
 namespace {
 
@@ -26,28 +24,48 @@ constexpr double kStill = 1e-12;
 
 std::vector<ParamSpec> CartesianPathPlanner::param_specs() {
   return {
-      {"profile", ParamType::string, std::string("quintic"), -kInf, kInf, "",
-       "time scaling: 'quintic' (needs times), 'trapezoid' or 'jerk_limited' (need limits)"},
-      {"positions", ParamType::real_vector, std::nullopt, -1e6, 1e6, "m",
-       "waypoint positions, rows of 3 (x, y, z), base frame"},
-      {"orientations", ParamType::real_vector, std::nullopt, -2.0, 2.0, "",
-       "waypoint orientations, rows of 4: unit quaternion (w, x, y, z), base frame"},
-      {"times", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "s",
-       "quintic: arrival time of each waypoint since start_time (one per row, increasing)"},
-      {"max_linear_velocity", ParamType::real, 0.0, 0.0, 1e6, "m/s",
-       "trapezoid, jerk_limited: speed bound along the line (> 0)"},
-      {"max_linear_acceleration", ParamType::real, 0.0, 0.0, 1e9, "m/s^2",
-       "trapezoid, jerk_limited: acceleration bound along the line (> 0)"},
-      {"max_linear_jerk", ParamType::real, 0.0, 0.0, 1e12, "m/s^3",
-       "jerk_limited: jerk bound along the line (> 0)"},
-      {"max_angular_velocity", ParamType::real, 0.0, 0.0, 1e6, "rad/s",
-       "trapezoid, jerk_limited: angular speed bound (> 0)"},
-      {"max_angular_acceleration", ParamType::real, 0.0, 0.0, 1e9, "rad/s^2",
-       "trapezoid, jerk_limited: angular acceleration bound (> 0)"},
-      {"max_angular_jerk", ParamType::real, 0.0, 0.0, 1e12, "rad/s^3",
-       "jerk_limited: angular jerk bound (> 0)"},
-      {"start_time", ParamType::real, 0.0, 0.0, 1e9, "s",
-       "time of the trajectory clock's zero, s since the run started"},
+      param::string("profile", "quintic")
+          .doc(
+              "time scaling: 'quintic' (needs times), 'trapezoid' or 'jerk_limited' (need limits)"),
+      param::real_vector("positions")
+          .range(-1e6, 1e6)
+          .unit("m")
+          .doc("waypoint positions, rows of 3 (x, y, z), base frame"),
+      param::real_vector("orientations")
+          .range(-2.0, 2.0)
+          .doc("waypoint orientations, rows of 4: unit quaternion (w, x, y, z), base frame"),
+      param::real_vector("times", {})
+          .range(0.0, 1e9)
+          .unit("s")
+          .doc("quintic: arrival time of each waypoint since start_time (one per row, increasing)"),
+      param::real("max_linear_velocity", 0.0)
+          .range(0.0, 1e6)
+          .unit("m/s")
+          .doc("trapezoid, jerk_limited: speed bound along the line (> 0)"),
+      param::real("max_linear_acceleration", 0.0)
+          .range(0.0, 1e9)
+          .unit("m/s^2")
+          .doc("trapezoid, jerk_limited: acceleration bound along the line (> 0)"),
+      param::real("max_linear_jerk", 0.0)
+          .range(0.0, 1e12)
+          .unit("m/s^3")
+          .doc("jerk_limited: jerk bound along the line (> 0)"),
+      param::real("max_angular_velocity", 0.0)
+          .range(0.0, 1e6)
+          .unit("rad/s")
+          .doc("trapezoid, jerk_limited: angular speed bound (> 0)"),
+      param::real("max_angular_acceleration", 0.0)
+          .range(0.0, 1e9)
+          .unit("rad/s^2")
+          .doc("trapezoid, jerk_limited: angular acceleration bound (> 0)"),
+      param::real("max_angular_jerk", 0.0)
+          .range(0.0, 1e12)
+          .unit("rad/s^3")
+          .doc("jerk_limited: angular jerk bound (> 0)"),
+      param::real("start_time", 0.0)
+          .range(0.0, 1e9)
+          .unit("s")
+          .doc("time of the trajectory clock's zero, s since the run started"),
   };
 }
 
@@ -89,7 +107,7 @@ void CartesianPathPlanner::on_configure(const Params& params) {
   }
   times_ = params.reals("times");
   start_time_ = params.real("start_time");
-  if (profile_ == Profile::quintic) {
+  if (profile_ == Profile::kQuintic) {
     if (times_.size() != m) {
       throw ConfigError("parameter 'times' must have one arrival time per waypoint (" +
                         std::to_string(m) + "), found " + std::to_string(times_.size()));
@@ -122,7 +140,7 @@ void CartesianPathPlanner::on_configure(const Params& params) {
       throw ConfigError(std::string("parameter '") + name + "' is not used by profile '" + p + "'");
     }
   };
-  if (profile_ == Profile::quintic) {
+  if (profile_ == Profile::kQuintic) {
     refuse("max_linear_velocity", limits_.linear_velocity);
     refuse("max_linear_acceleration", limits_.linear_acceleration);
     refuse("max_linear_jerk", limits_.linear_jerk);
@@ -134,7 +152,7 @@ void CartesianPathPlanner::on_configure(const Params& params) {
     need("max_linear_acceleration", limits_.linear_acceleration);
     need("max_angular_velocity", limits_.angular_velocity);
     need("max_angular_acceleration", limits_.angular_acceleration);
-    if (profile_ == Profile::jerk_limited) {
+    if (profile_ == Profile::kJerkLimited) {
       need("max_linear_jerk", limits_.linear_jerk);
       need("max_angular_jerk", limits_.angular_jerk);
     } else {
@@ -169,15 +187,15 @@ void CartesianPathPlanner::on_activate() {
 bool CartesianPathPlanner::plan_segment(std::size_t index, const Pose& from, const Pose& to,
                                         double t0, double t1) {
   Segment& s = segments_[index];
-  s.path = trajectory::CartesianPath(from, to);
+  s.path = CartesianPath(from, to);
   s.t0 = t0;
   const double L = s.path.length(), th = s.path.angle();
   switch (profile_) {
-    case Profile::quintic:
+    case Profile::kQuintic:
       s.t1 = t1;
-      s.quintic = trajectory::QuinticPolynomial(t0, t1, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
+      s.quintic = QuinticPolynomial(t0, t1, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
       return true;
-    case Profile::trapezoid: {
+    case Profile::kTrapezoid: {
       if (L < kStill && th < kStill) {
         s.t1 = t0;
         return true;
@@ -191,12 +209,12 @@ bool CartesianPathPlanner::plan_segment(std::size_t index, const Pose& from, con
         vmax = std::min(vmax, limits_.angular_velocity / th);
         amax = std::min(amax, limits_.angular_acceleration / th);
       }
-      s.trapezoid = trajectory::TrapezoidalProfile(0.0, 1.0, vmax, amax, 0.0, t0).lspb();
+      s.trapezoid = TrapezoidalProfile(0.0, 1.0, vmax, amax, 0.0, t0).lspb();
       s.t1 = s.trapezoid.tf();
       return true;
     }
-    case Profile::jerk_limited: {
-      if (trajectory::is_error(s.jerk.plan(s.path, limits_))) return false;
+    case Profile::kJerkLimited: {
+      if (is_error(s.jerk.plan(s.path, limits_))) return false;
       s.t1 = t0 + s.jerk.duration();
       return true;
     }
@@ -211,8 +229,8 @@ bool CartesianPathPlanner::plan(const Pose& start, bool measured, double t0) {
   double t = t0;
   const Pose* from = &start_pose_;
   for (std::size_t k = measured ? 0 : 1; k < m; ++k) {
-    const double t1 = profile_ == Profile::quintic ? times_[k] : 0.0;
-    if (profile_ == Profile::quintic && k == (measured ? 0 : 1)) {
+    const double t1 = profile_ == Profile::kQuintic ? times_[k] : 0.0;
+    if (profile_ == Profile::kQuintic && k == (measured ? 0 : 1)) {
       t = measured ? t0 : times_[0];
     }
     if (!plan_segment(used_, *from, waypoints_[k], t, t1)) return false;
@@ -235,15 +253,15 @@ void CartesianPathPlanner::sample(double t, CartesianCommand& out) const noexcep
   for (std::size_t k = 0; k < used_; ++k) {
     const Segment& s = segments_[k];
     if (t >= s.t1) continue;
-    trajectory::CartesianState c;
+    CartesianState c;
     switch (profile_) {
-      case Profile::quintic:
+      case Profile::kQuintic:
         c = s.path.at(s.quintic.sample(t));
         break;
-      case Profile::trapezoid:
+      case Profile::kTrapezoid:
         c = s.path.at(s.trapezoid.sample(t));
         break;
-      case Profile::jerk_limited:
+      case Profile::kJerkLimited:
         c = s.jerk.at(t - s.t0);
         break;
     }
@@ -259,17 +277,17 @@ void CartesianPathPlanner::sample(double t, CartesianCommand& out) const noexcep
 UpdateStatus CartesianPathPlanner::update(const Tick& tick) noexcept {
   const double t = tick.time() - start_time_;
   if (!planned_) {
-    if (!pose.has_value()) return UpdateStatus::ok;  // wait for the first measured pose
+    if (!pose.has_value()) return UpdateStatus::kOk;  // wait for the first measured pose
     const Pose& measured = pose.value();
     if (!measured.position.allFinite() || !measured.orientation.coeffs().allFinite() ||
         !(measured.orientation.norm() > 0.5)) {
       fault("measured pose is not finite or not a unit quaternion");
-      return UpdateStatus::fault;
+      return UpdateStatus::kFault;
     }
     const double t0 = t > 0.0 ? t : 0.0;
-    if (profile_ == Profile::quintic && t0 >= times_[0]) {
+    if (profile_ == Profile::kQuintic && t0 >= times_[0]) {
       fault("first measured pose arrived at or after the first waypoint's time");
-      return UpdateStatus::fault;
+      return UpdateStatus::kFault;
     }
     Pose start = measured;
     start.orientation.normalize();
@@ -281,12 +299,12 @@ UpdateStatus CartesianPathPlanner::update(const Tick& tick) noexcept {
     }
     if (!ok) {
       fault("planning from the measured pose failed");
-      return UpdateStatus::fault;
+      return UpdateStatus::kFault;
     }
   }
   sample(t, reference.value());
   reference.commit();
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

@@ -18,7 +18,7 @@ namespace ganglion::components {
 /// z, m) and the orientation row k of `orientations` (rows of 4: a
 /// quaternion w, x, y, z; normalised here, its norm must be within 1e-3 of
 /// 1). Between consecutive poses the path is a straight line in position and
-/// a slerp about a fixed axis in orientation (trajectory::CartesianPath), and
+/// a slerp about a fixed axis in orientation (CartesianPath), and
 /// the path parameter s runs from 0 to 1 with a rest-to-rest profile, so the
 /// reference is at rest at every waypoint.
 ///
@@ -41,7 +41,7 @@ namespace ganglion::components {
 ///    velocity and acceleration limits (s bounded by v / L and omega / theta,
 ///    L the segment's length and theta its rotation angle; the tighter binds).
 ///  - "jerk_limited": the time-optimal jerk-limited motion on s under the
-///    six limits (trajectory::JerkLimitedCartesianMotion).
+///    six limits (JerkLimitedCartesianMotion).
 /// The limit profiles take no `times`: segments follow each other directly
 /// from t = 0 (or from the latch). After the last waypoint it is held with
 /// zero velocity and acceleration.
@@ -81,13 +81,13 @@ class CartesianPathPlanner final : public Component {
   UpdateStatus update(const Tick& tick) noexcept override;
 
  private:
-  enum class Profile { quintic, trapezoid, jerk_limited };
+  enum class Profile { kQuintic, kTrapezoid, kJerkLimited };
   struct Segment {
-    trajectory::CartesianPath path{Pose{}, Pose{}};
+    CartesianPath path{Pose{}, Pose{}};
     double t0 = 0.0, t1 = 0.0;  // s, trajectory clock
-    trajectory::QuinticPolynomial quintic{0.0, 1.0, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
-    trajectory::Lspb trapezoid{0.0, 1.0, 0.0, 0.0, 0.0};
-    trajectory::JerkLimitedCartesianMotion jerk;
+    QuinticPolynomial quintic{0.0, 1.0, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+    Lspb trapezoid{0.0, 1.0, 0.0, 0.0, 0.0};
+    JerkLimitedCartesianMotion jerk;
   };
 
   /// Plans segment `index` from `from` to `to`, starting at t0 (quintic: ending
@@ -96,10 +96,10 @@ class CartesianPathPlanner final : public Component {
   /// Plans every segment from `start` (the measured pose, or waypoint 0) at t0.
   bool plan(const Pose& start, bool measured, double t0);
 
-  Profile profile_ = Profile::quintic;
+  Profile profile_ = Profile::kQuintic;
   std::vector<Pose> waypoints_;  // (m), base frame
   std::vector<double> times_;    // arrival times (m) for quintic, s
-  trajectory::CartesianLimits limits_;
+  CartesianLimits limits_;
   double start_time_ = 0.0;        // s
   std::vector<Segment> segments_;  // capacity m, preallocated
   std::size_t used_ = 0;           // segments planned

@@ -11,9 +11,7 @@
 
 namespace ganglion::components {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+namespace {}  // namespace
 
 namespace {
 
@@ -61,27 +59,45 @@ JointTrajectory::~JointTrajectory() = default;
 
 std::vector<ParamSpec> JointTrajectory::param_specs() {
   return {
-      {"profile", ParamType::string, std::string("quintic"), -kInf, kInf, "",
-       "'quintic', 'cubic_spline' (need times) or 'trapezoid', 'jerk_limited' (need limits)"},
-      {"waypoints", ParamType::real_vector, std::nullopt, -1e9, 1e9, "rad or m",
-       "row-major, one row of n joint values per waypoint (m >= 2 rows); row 0 is the start"},
-      {"joints", ParamType::integer, std::int64_t{0}, 0.0, kMaxJoints, "",
-       "number of joints n (row length of waypoints); 0: the model's joint count"},
-      {"times", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "s",
-       "quintic, cubic_spline: arrival time of each waypoint since start_time (m, increasing)"},
-      {"velocities", ParamType::real_vector, std::vector<double>{}, -1e9, 1e9, "rad/s or m/s",
-       "quintic only: velocity at each waypoint, layout of waypoints (empty: rest at each)"},
-      {"max_velocity", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "rad/s or m/s",
-       "trapezoid, jerk_limited: |qdot| bound per joint (n); empty: the model's"},
-      {"max_acceleration", ParamType::real_vector, std::vector<double>{}, 0.0, 1e12,
-       "rad/s^2 or m/s^2",
-       "trapezoid, jerk_limited: |qddot| bound per joint (n); empty: the model's"},
-      {"max_jerk", ParamType::real_vector, std::vector<double>{}, 0.0, 1e15, "rad/s^3 or m/s^3",
-       "jerk_limited: |qdddot| bound per joint (n); empty: the model's"},
-      {"model", ParamType::path, std::string(), -kInf, kInf, "",
-       "robot model (URDF or DH yaml) for n and for limits not given; empty: none"},
-      {"start_time", ParamType::real, 0.0, 0.0, 1e9, "s",
-       "time of the trajectory clock's zero, s since the run started"},
+      param::string("profile", "quintic")
+          .doc("'quintic', 'cubic_spline' (need times) or 'trapezoid', 'jerk_limited' (need "
+               "limits)"),
+      param::real_vector("waypoints")
+          .range(-1e9, 1e9)
+          .unit("rad or m")
+          .doc("row-major, one row of n joint values per waypoint (m >= 2 rows); row 0 is the "
+               "start"),
+      param::integer("joints", 0)
+          .range(0.0, kMaxJoints)
+          .doc("number of joints n (row length of waypoints); 0: the model's joint count"),
+      param::real_vector("times", {})
+          .range(0.0, 1e9)
+          .unit("s")
+          .doc("quintic, cubic_spline: arrival time of each waypoint since start_time (m, "
+               "increasing)"),
+      param::real_vector("velocities", {})
+          .range(-1e9, 1e9)
+          .unit("rad/s or m/s")
+          .doc(
+              "quintic only: velocity at each waypoint, layout of waypoints (empty: rest at each)"),
+      param::real_vector("max_velocity", {})
+          .range(0.0, 1e9)
+          .unit("rad/s or m/s")
+          .doc("trapezoid, jerk_limited: |qdot| bound per joint (n); empty: the model's"),
+      param::real_vector("max_acceleration", {})
+          .range(0.0, 1e12)
+          .unit("rad/s^2 or m/s^2")
+          .doc("trapezoid, jerk_limited: |qddot| bound per joint (n); empty: the model's"),
+      param::real_vector("max_jerk", {})
+          .range(0.0, 1e15)
+          .unit("rad/s^3 or m/s^3")
+          .doc("jerk_limited: |qdddot| bound per joint (n); empty: the model's"),
+      param::path("model", "")
+          .doc("robot model (URDF or DH yaml) for n and for limits not given; empty: none"),
+      param::real("start_time", 0.0)
+          .range(0.0, 1e9)
+          .unit("s")
+          .doc("time of the trajectory clock's zero, s since the run started"),
   };
 }
 
@@ -129,7 +145,7 @@ void JointTrajectory::on_configure(const Params& params) {
   start_time_ = params.real("start_time");
   const auto times = params.reals("times");
   const auto vel = params.reals("velocities");
-  const bool timed = profile_ == Profile::quintic || profile_ == Profile::cubic_spline;
+  const bool timed = profile_ == Profile::kQuintic || profile_ == Profile::kCubicSpline;
   quintic_.clear();
   spline_.clear();
   trapezoid_.clear();
@@ -155,7 +171,7 @@ void JointTrajectory::on_configure(const Params& params) {
                       "' takes its durations from the limits");
   }
   if (!vel.empty()) {
-    if (profile_ != Profile::quintic) {
+    if (profile_ != Profile::kQuintic) {
       throw ConfigError("parameter 'velocities' is only for profile 'quintic'");
     }
     if (vel.size() != wp.size()) {
@@ -173,28 +189,27 @@ void JointTrajectory::on_configure(const Params& params) {
     }
   }
   switch (profile_) {
-    case Profile::quintic:
+    case Profile::kQuintic:
       quintic_.reserve(static_cast<std::size_t>((m_ - 1) * n));
       for (int k = 0; k + 1 < m_; ++k) {
         for (int j = 0; j < n; ++j) {
           const double v0 = vel.empty() ? 0.0 : vel[static_cast<std::size_t>(k * n + j)];
           const double v1 = vel.empty() ? 0.0 : vel[static_cast<std::size_t>((k + 1) * n + j)];
-          quintic_.emplace_back(knot_time_[static_cast<std::size_t>(k)],
-                                knot_time_[static_cast<std::size_t>(k + 1)],
-                                trajectory::BoundaryState{at(k, j), v0, 0.0},
-                                trajectory::BoundaryState{at(k + 1, j), v1, 0.0});
+          quintic_.emplace_back(
+              knot_time_[static_cast<std::size_t>(k)], knot_time_[static_cast<std::size_t>(k + 1)],
+              BoundaryState{at(k, j), v0, 0.0}, BoundaryState{at(k + 1, j), v1, 0.0});
         }
       }
       break;
-    case Profile::cubic_spline:
+    case Profile::kCubicSpline:
       spline_.reserve(static_cast<std::size_t>(n));
       for (int j = 0; j < n; ++j) {
         std::vector<double> q(static_cast<std::size_t>(m_));
         for (int k = 0; k < m_; ++k) q[static_cast<std::size_t>(k)] = at(k, j);
-        spline_.emplace_back(knot_time_, q, trajectory::SplineEnd::kClamped, 0.0, 0.0);
+        spline_.emplace_back(knot_time_, q, SplineEnd::kClamped, 0.0, 0.0);
       }
       break;
-    case Profile::trapezoid: {
+    case Profile::kTrapezoid: {
       if (!params.reals("max_jerk").empty()) {
         throw ConfigError("parameter 'max_jerk' is for profile 'jerk_limited', not 'trapezoid'");
       }
@@ -217,14 +232,14 @@ void JointTrajectory::on_configure(const Params& params) {
       }
       break;
     }
-    case Profile::jerk_limited: {
+    case Profile::kJerkLimited: {
       const JointVector vmax =
           limit_vector(params, "max_velocity", n, model.get(), &JointLimits::velocity);
       const JointVector amax =
           limit_vector(params, "max_acceleration", n, model.get(), &JointLimits::acceleration);
       const JointVector jmax = limit_vector(params, "max_jerk", n, model.get(), &JointLimits::jerk);
-      trajectory::JerkLimitedOtg<> otg;
-      trajectory::InputParameter<> in(n);
+      JerkLimitedOtg<> otg;
+      InputParameter<> in(n);
       in.max_velocity = vmax;
       in.max_acceleration = amax;
       in.max_jerk = jmax;
@@ -234,8 +249,8 @@ void JointTrajectory::on_configure(const Params& params) {
           in.current_position[j] = at(k, j);
           in.target_position[j] = at(k + 1, j);
         }
-        const trajectory::Result r = otg.calculate(in, jerk_[static_cast<std::size_t>(k)]);
-        if (trajectory::is_error(r)) {
+        const Result r = otg.calculate(in, jerk_[static_cast<std::size_t>(k)]);
+        if (is_error(r)) {
           throw ConfigError("segment " + std::to_string(k) + " (waypoint " + std::to_string(k) +
                             " to " + std::to_string(k + 1) +
                             "): the jerk-limited generator failed with code " +
@@ -272,18 +287,18 @@ void JointTrajectory::sample(double t, JointCommand& out) const noexcept {
   const int k = static_cast<int>(it - knot_time_.begin()) - 1;
   const double tk = knot_time_[static_cast<std::size_t>(k)];
   for (int j = 0; j < n_; ++j) {
-    trajectory::ScalarSample s;
+    ScalarSample s;
     switch (profile_) {
-      case Profile::quintic:
+      case Profile::kQuintic:
         s = quintic_[static_cast<std::size_t>(k * n_ + j)].sample(t);
         break;
-      case Profile::cubic_spline:
+      case Profile::kCubicSpline:
         s = spline_[static_cast<std::size_t>(j)].sample(t);
         break;
-      case Profile::trapezoid:
+      case Profile::kTrapezoid:
         s = trapezoid_[static_cast<std::size_t>(k)].axis(j).sample(t);
         break;
-      case Profile::jerk_limited:
+      case Profile::kJerkLimited:
         s = jerk_[static_cast<std::size_t>(k)].at_time(j, t - tk);
         break;
     }
@@ -296,7 +311,7 @@ void JointTrajectory::sample(double t, JointCommand& out) const noexcept {
 UpdateStatus JointTrajectory::update(const Tick& tick) noexcept {
   sample(tick.time() - start_time_, reference.value());
   reference.commit();
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

@@ -73,18 +73,18 @@ class JointTrajectory final : public Component {
   UpdateStatus update(const Tick& tick) noexcept override;
 
  private:
-  enum class Profile { quintic, cubic_spline, trapezoid, jerk_limited };
+  enum class Profile { kQuintic, kCubicSpline, kTrapezoid, kJerkLimited };
 
-  Profile profile_ = Profile::quintic;
-  int n_ = 0;                                           // joints
-  int m_ = 0;                                           // waypoints
-  double start_time_ = 0.0;                             // s
-  std::vector<double> knot_time_;                       // arrival time of each waypoint (m), s
-  JointVector first_, last_;                            // first and last waypoint (n)
-  std::vector<trajectory::QuinticPolynomial> quintic_;  // (m - 1) * n, segment-major
-  std::vector<trajectory::CubicSpline> spline_;         // n
-  std::vector<trajectory::SynchronizedTrapezoid> trapezoid_;  // m - 1
-  std::vector<trajectory::Trajectory<>> jerk_;                // m - 1
+  Profile profile_ = Profile::kQuintic;
+  int n_ = 0;                                     // joints
+  int m_ = 0;                                     // waypoints
+  double start_time_ = 0.0;                       // s
+  std::vector<double> knot_time_;                 // arrival time of each waypoint (m), s
+  JointVector first_, last_;                      // first and last waypoint (n)
+  std::vector<QuinticPolynomial> quintic_;        // (m - 1) * n, segment-major
+  std::vector<CubicSpline> spline_;               // n
+  std::vector<SynchronizedTrapezoid> trapezoid_;  // m - 1
+  std::vector<Trajectory<>> jerk_;                // m - 1
 };
 
 }  // namespace ganglion::components

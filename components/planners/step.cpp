@@ -6,11 +6,15 @@ namespace ganglion::components {
 
 std::vector<ParamSpec> Step::param_specs() {
   return {
-      {"initial", ParamType::real_vector, std::nullopt, -1e9, 1e9, "rad or m",
-       "reference before the step; its length sets n"},
-      {"final", ParamType::real_vector, std::nullopt, -1e9, 1e9, "rad or m",
-       "reference from step_time on (n entries)"},
-      {"step_time", ParamType::real, 0.0, 0.0, 1e9, "s", "time of the step"},
+      param::real_vector("initial")
+          .range(-1e9, 1e9)
+          .unit("rad or m")
+          .doc("reference before the step; its length sets n"),
+      param::real_vector("final")
+          .range(-1e9, 1e9)
+          .unit("rad or m")
+          .doc("reference from step_time on (n entries)"),
+      param::real("step_time", 0.0).range(0.0, 1e9).unit("s").doc("time of the step"),
   };
 }
 
@@ -31,7 +35,7 @@ void Step::on_configure(const Params& params) {
 
 UpdateStatus Step::update(const Tick& tick) noexcept {
   reference.write(tick.time() >= step_time_ ? after_ : before_);
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

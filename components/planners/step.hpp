@@ -1,6 +1,7 @@
 #pragma once
 /// @file step.hpp
-/// planners.step: a step reference, the classic test input of seed 000.
+/// planners.step: a step reference, the classic test input of second-order systems
+/// (Ogata 2010).
 
 #include <vector>
 

@@ -8,20 +8,24 @@
 
 namespace ganglion::components {
 
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}  // namespace
+namespace {}  // namespace
 
 std::vector<ParamSpec> Encoder::param_specs() {
   return {
-      {"resolution", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "rad or m",
-       "quantisation step per joint (0: none); empty: no quantisation"},
-      {"noise_stddev", ParamType::real_vector, std::vector<double>{}, 0.0, 1e9, "rad or m",
-       "standard deviation of the Gaussian position noise per joint (0: none); empty: none"},
-      {"seed", ParamType::integer, std::int64_t{0}, 0.0, 9.2e18, "",
-       "seed of the noise generator (std::mt19937_64), re-applied at every activation"},
-      {"pass_through", ParamType::boolean, false, -kInf, kInf, "",
-       "copy qdot and effort from the input (false: publish them as zero)"},
+      param::real_vector("resolution", {})
+          .range(0.0, 1e9)
+          .unit("rad or m")
+          .doc("quantisation step per joint (0: none); empty: no quantisation"),
+      param::real_vector("noise_stddev", {})
+          .range(0.0, 1e9)
+          .unit("rad or m")
+          .doc(
+              "standard deviation of the Gaussian position noise per joint (0: none); empty: none"),
+      param::integer("seed", 0)
+          .range(0.0, 9.2e18)
+          .doc("seed of the noise generator (std::mt19937_64), re-applied at every activation"),
+      param::boolean("pass_through", false)
+          .doc("copy qdot and effort from the input (false: publish them as zero)"),
   };
 }
 
@@ -55,16 +59,16 @@ void Encoder::on_activate() {
 }
 
 UpdateStatus Encoder::update(const Tick&) noexcept {
-  if (!state.is_fresh()) return UpdateStatus::ok;
+  if (!state.is_fresh()) return UpdateStatus::kOk;
   const JointState& in = state.value();
   const int n = in.size();
   if (n_ != 0 && n != n_) {
     fault("state has the wrong number of joints");
-    return UpdateStatus::fault;
+    return UpdateStatus::kFault;
   }
   if (!in.q.allFinite()) {
     fault("state q is not finite");
-    return UpdateStatus::fault;
+    return UpdateStatus::kFault;
   }
   JointState& out = measured.value();
   out.q.resize(n);
@@ -85,7 +89,7 @@ UpdateStatus Encoder::update(const Tick&) noexcept {
     out.effort.setZero(n);
   }
   measured.commit();
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

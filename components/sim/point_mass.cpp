@@ -8,11 +8,15 @@ namespace ganglion::components {
 
 std::vector<ParamSpec> PointMass::param_specs() {
   return {
-      {"mass", ParamType::real, 1.0, 1e-9, 1e9, "kg", "mass of each point"},
-      {"initial_position", ParamType::real_vector, std::vector<double>{0.0}, -1e9, 1e9, "m",
-       "initial positions; its length sets the number of masses n"},
-      {"initial_velocity", ParamType::real_vector, std::vector<double>{}, -1e9, 1e9, "m/s",
-       "initial velocities (n entries, or empty for zero)"},
+      param::real("mass", 1.0).range(1e-9, 1e9).unit("kg").doc("mass of each point"),
+      param::real_vector("initial_position", {0.0})
+          .range(-1e9, 1e9)
+          .unit("m")
+          .doc("initial positions; its length sets the number of masses n"),
+      param::real_vector("initial_velocity", {})
+          .range(-1e9, 1e9)
+          .unit("m/s")
+          .doc("initial velocities (n entries, or empty for zero)"),
   };
 }
 
@@ -43,7 +47,7 @@ void PointMass::on_activate() {
 
 UpdateStatus PointMass::update(const Tick&) noexcept {
   state.write(now_);
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 void PointMass::advance(const Tick& tick) noexcept {

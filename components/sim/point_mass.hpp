@@ -1,7 +1,7 @@
 #pragma once
 /// @file point_mass.hpp
 /// sim.point_mass: n independent point masses on a line, m x'' = u — the
-/// plant of seed 000's mass-spring-damper demo.
+/// plant of the mass-spring-damper demo (apps/demo/mass_spring.hpp).
 
 #include <vector>
 

@@ -6,9 +6,18 @@ namespace ganglion::components {
 
 std::vector<ParamSpec> StateMonitor::param_specs() {
   return {
-      {"position_limit", ParamType::real, 1e3, 0.0, 1e9, "rad or m", "largest |q| allowed"},
-      {"velocity_limit", ParamType::real, 1e3, 0.0, 1e9, "rad/s or m/s", "largest |qdot| allowed"},
-      {"stale_after", ParamType::real, 0.5, 1e-6, 1e6, "s", "age at which the state is stale"},
+      param::real("position_limit", 1e3)
+          .range(0.0, 1e9)
+          .unit("rad or m")
+          .doc("largest |q| allowed"),
+      param::real("velocity_limit", 1e3)
+          .range(0.0, 1e9)
+          .unit("rad/s or m/s")
+          .doc("largest |qdot| allowed"),
+      param::real("stale_after", 0.5)
+          .range(1e-6, 1e6)
+          .unit("s")
+          .doc("age at which the state is stale"),
   };
 }
 
@@ -31,12 +40,12 @@ UpdateStatus StateMonitor::update(const Tick& tick) noexcept {
              (s.qdot.size() == 0 || s.qdot.cwiseAbs().maxCoeff() <= velocity_limit_);
   }
   if (now_ok != last_ok_) {
-    log(now_ok ? LogLevel::info : LogLevel::warning, "state %s",
+    log(now_ok ? LogLevel::kInfo : LogLevel::kWarning, "state %s",
         now_ok ? "back within its envelope" : "stale, non-finite or outside its envelope");
     last_ok_ = now_ok;
   }
   ok.write(now_ok);
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 }  // namespace ganglion::components

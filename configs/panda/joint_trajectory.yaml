@@ -1,5 +1,5 @@
 # The Panda following a joint-space quintic trajectory in MuJoCo under computed
-# torque (seed 002 "model-based control"; seed 004 sec. 6.2):
+# torque (model-based control, Siciliano et al. 2009, ch. 8; the RRP course report, sec. 6.2):
 #   tau = M(q) (qddot_d + kd (qdot_d - qdot) + kp (q_d - q)) + C(q, qdot) qdot + g(q),
 # one RNEA call with the auxiliary acceleration. The error dynamics are
 # e'' + kd e' + kp e = 0: kp = wn^2 = 400, kd = 2 wn = 40 (critical, wn = 20 rad/s).

@@ -1,5 +1,5 @@
 # The Panda reaching a Cartesian goal in MuJoCo with operational-space inverse
-# dynamics (seed 000, Khatib 1995) and a dynamically consistent null-space
+# dynamics (Khatib 1987, Khatib 1995) and a dynamically consistent null-space
 # posture task:
 #   tau = J^T (Lambda a* + eta) + P (M (kp_n (q_p - q) - kd_n qdot) + h),
 #   a* = a_d + kd (v_d - v) + kp e,   P = I - J^T Jbar^T.

@@ -1,10 +1,11 @@
-# Seed 004 sec. 6.5 (figure 21): operational-space inverse dynamics on the RRP robot,
+# The RRP course report, sec. 6.5 (figure 21): operational-space inverse dynamics on the RRP
+# robot,
 #   tau = J^T (Lambda a* + eta),   a* = a_d + KD (v_d - v) + KP (p_d - p),
-# for the position of the end effector 'tool' (task: position). The seed writes a 6-D task with
+# for the position of the end effector 'tool' (task: position). The report writes a 6-D task with
 # 6 gains, but a 6-D pose task on a 3-joint arm is singular (J is 6x3; Lambda = (J B^-1 J^T)^-1
 # does not exist): the arm controls its 3-D position, and its orientation follows from q1 + q2.
 # With 3 task rows and 3 joints there is no null space (the posture task has nothing to act on).
-# Reference: the Cartesian path through the positions of the seed's sec. 6.2 via points under OUR
+# Reference: the Cartesian path through the positions of the report's sec. 6.2 via points under OUR
 # model (configs/models/rrp/README.md), base frame, arriving at t = 0, 1.5, 3, 5 s:
 #   q = (pi/4, -pi/6,  0.1) -> p = ( 0.73992, -0.3, 0.95708) m
 #   q = (pi/2,  pi/4, -0.3) -> p = (-0.28284,  0.1, 1.28284) m
@@ -14,7 +15,7 @@
 # point). The orientations given are the via points' (unused by task: position). The arm keeps
 # its elbow branch (q2 < 0) all along, so it reaches the second via point's position with
 # q2 = -pi/4, not the via point's q2 = pi/4: only positions are tracked.
-# Gains: the seed's first three rows, KP = diag(900, 3000, 1600) 1/s^2, KD = diag(49, 100, 160)
+# Gains: the report's first three rows, KP = diag(900, 3000, 1600) 1/s^2, KD = diag(49, 100, 160)
 # 1/s, are for its frame-0 coordinates (x0, y0, z0); frame 0 is Tz(d0) Rx(pi/2) from our base
 # (base x = x0, base y = -z0, base z = y0), so per base axis x y z:
 #   KP = diag(900, 1600, 3000),  KD = diag(49, 160, 100).
@@ -23,7 +24,8 @@
 # Run and plot (from the repository root):
 #   build/bin/ganglion run configs/rrp/opspace_inverse_dynamics.yaml --deterministic --duration 6
 #   build/bin/ganglion plot out/rrp/opspace_inverse_dynamics.csv
-# Expected: the end effector follows the path and rests on the last via point (seed 004 figure 21).
+# Expected: the end effector follows the path and rests on the last via point (the report's
+# figure 21).
 ganglion: 1
 plugins: [ganglion_mujoco, ganglion_controllers, ganglion_planners, ganglion_kinematics,
           ganglion_actuators]

@@ -1,4 +1,5 @@
-# Seed 004 sec. 6.1 (figure 5): joint-space PD control with gravity compensation on the RRP robot,
+# The RRP course report, sec. 6.1 (figure 5): joint-space PD control with gravity compensation on
+# the RRP robot,
 #   tau = KP (q_d - q) - KD qdot + g(q),   q_d = (pi/4, -pi/6, -0.3),
 #   KP = diag(250, 240, 200) N*m/rad, N*m/rad, N/m;  KD = diag(25, 10, 21) N*m*s/rad, ..., N*s/m.
 # The robot starts at rest at q = 0 (the model's neutral pose: the arm stretched horizontally
@@ -11,7 +12,7 @@
 # Run and plot (from the repository root):
 #   build/bin/ganglion run configs/rrp/pd_gravity.yaml --deterministic --duration 5
 #   build/bin/ganglion plot out/rrp/pd_gravity.csv
-# Expected: q converges to q_d (seed 004 figure 5).
+# Expected: q converges to q_d (the report's figure 5).
 ganglion: 1
 plugins: [ganglion_mujoco, ganglion_controllers, ganglion_planners, ganglion_actuators]
 threads:

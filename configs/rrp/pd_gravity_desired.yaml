@@ -1,4 +1,5 @@
-# Seed 004 sec. 6.1 (figure 7): joint-space PD control on the RRP robot, gravity term 'desired',
+# The RRP course report, sec. 6.1 (figure 7): joint-space PD control on the RRP robot, gravity
+# term 'desired',
 #   tau = KP (q_d - q) - KD qdot + g(q_d) (constant: q_d is a set-point),
 #   q_d = (pi/4, -pi/6, -0.3),
 #   KP = diag(250, 240, 200) N*m/rad, N*m/rad, N/m;  KD = diag(25, 10, 21) N*m*s/rad, ..., N*s/m.
@@ -12,7 +13,8 @@
 # Run and plot (from the repository root):
 #   build/bin/ganglion run configs/rrp/pd_gravity_desired.yaml --deterministic --duration 5
 #   build/bin/ganglion plot out/rrp/pd_gravity_desired.csv
-# Expected: q converges to q_d (seed 004 figure 7): at q = q_d the constant term is exactly g(q).
+# Expected: q converges to q_d (the report's figure 7): at q = q_d the constant term is exactly
+# g(q).
 ganglion: 1
 plugins: [ganglion_mujoco, ganglion_controllers, ganglion_planners, ganglion_actuators]
 threads:

@@ -1,17 +1,17 @@
-# Seed 004 sec. 6.1 (figure 8): joint-space PD control with gravity compensation on the RRP robot
-# when q_d is not constant,
+# The RRP course report, sec. 6.1 (figure 8): joint-space PD control with gravity compensation on
+# the RRP robot when q_d is not constant,
 #   tau = KP (q_d - q) + KD (qdot_d - qdot) + g(q),
 #   KP = diag(250, 240, 200) N*m/rad, N*m/rad, N/m;  KD = diag(25, 10, 21) N*m*s/rad, ..., N*s/m,
 # with q_d(t) the trajectory of sec. 6.2 (inverse_dynamics.yaml: quintics through the via points
 # (pi/4, -pi/6, 0.1), (pi/2, pi/4, -0.3), (pi/6, -pi/3, 0.1), (pi/4, -pi/6, 0.2) at t = 0, 1.5,
-# 3, 5 s, at rest at each). The seed does not give its moving q_d; this one lets figure 8 be set
+# 3, 5 s, at rest at each). The report does not give its moving q_d; this one lets figure 8 be set
 # beside figure 10. PD + g has no feed-forward of B(q) qdd_d + C qdot_d, so it lags the moving
 # reference and catches up when it stops. The robot starts at rest on the first via point.
 # actuators.limits clamps to the model's effort limits (100, 50, 200): never reached here.
 # Run and plot (from the repository root):
 #   build/bin/ganglion run configs/rrp/pd_gravity_moving.yaml --deterministic --duration 6
 #   build/bin/ganglion plot out/rrp/pd_gravity_moving.csv
-# Expected: q follows q_d with a visible error while it moves (seed 004 figure 8).
+# Expected: q follows q_d with a visible error while it moves (the report's figure 8).
 ganglion: 1
 plugins: [ganglion_mujoco, ganglion_controllers, ganglion_planners, ganglion_actuators]
 threads:

@@ -1,4 +1,5 @@
-# Seed 004 sec. 6.1 (figure 6): joint-space PD control on the RRP robot, gravity term 'off',
+# The RRP course report, sec. 6.1 (figure 6): joint-space PD control on the RRP robot, gravity
+# term 'off',
 #   tau = KP (q_d - q) - KD qdot (no gravity term),
 #   q_d = (pi/4, -pi/6, -0.3),
 #   KP = diag(250, 240, 200) N*m/rad, N*m/rad, N/m;  KD = diag(25, 10, 21) N*m*s/rad, ..., N*s/m.
@@ -12,7 +13,8 @@
 # Run and plot (from the repository root):
 #   build/bin/ganglion run configs/rrp/pd_no_gravity.yaml --deterministic --duration 5
 #   build/bin/ganglion plot out/rrp/pd_no_gravity.csv
-# Expected: q settles off q_d, where KP (q_d - q) = g(q): a steady-state error (seed 004 figure 6).
+# Expected: q settles off q_d, where KP (q_d - q) = g(q): a steady-state error (the report's
+# figure 6).
 ganglion: 1
 plugins: [ganglion_mujoco, ganglion_controllers, ganglion_planners, ganglion_actuators]
 threads:

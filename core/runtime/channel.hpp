@@ -26,7 +26,7 @@
 namespace ganglion {
 
 /// How a connection delivers samples.
-enum class ChannelKind { direct, latest, queue, delay };
+enum class ChannelKind { kDirect, kLatest, kQueue, kDelay };
 
 /// "direct", "latest", "queue", "delay".
 const char* to_string(ChannelKind kind);
@@ -63,7 +63,7 @@ class Channel : public ChannelBase {
 template <class T>
 class DirectChannel final : public Channel<T> {
  public:
-  ChannelKind kind() const noexcept override { return ChannelKind::direct; }
+  ChannelKind kind() const noexcept override { return ChannelKind::kDirect; }
   void push(const Sample<T>& sample) noexcept override { slot_ = sample; }
   bool pull_latest(Sample<T>& into) noexcept override {
     if (slot_.seq == into.seq) return false;
@@ -82,7 +82,7 @@ class DirectChannel final : public Channel<T> {
 template <class T>
 class DelayChannel final : public Channel<T> {
  public:
-  ChannelKind kind() const noexcept override { return ChannelKind::delay; }
+  ChannelKind kind() const noexcept override { return ChannelKind::kDelay; }
   void push(const Sample<T>& sample) noexcept override { pending_ = sample; }
   void end_tick() noexcept override {
     if (pending_.seq != visible_.seq) visible_ = pending_;
@@ -104,7 +104,7 @@ class DelayChannel final : public Channel<T> {
 template <class T>
 class LatestChannel final : public Channel<T> {
  public:
-  ChannelKind kind() const noexcept override { return ChannelKind::latest; }
+  ChannelKind kind() const noexcept override { return ChannelKind::kLatest; }
   void push(const Sample<T>& sample) noexcept override { cell_.write(sample); }
   bool pull_latest(Sample<T>& into) noexcept override {
     const Sample<T>& newest = cell_.read();
@@ -126,7 +126,7 @@ template <class T>
 class QueueChannel final : public Channel<T> {
  public:
   explicit QueueChannel(std::size_t capacity) : ring_(capacity) {}
-  ChannelKind kind() const noexcept override { return ChannelKind::queue; }
+  ChannelKind kind() const noexcept override { return ChannelKind::kQueue; }
   std::uint64_t dropped() const noexcept override { return ring_.dropped(); }
   void push(const Sample<T>& sample) noexcept override { ring_.try_push(sample); }
   bool pull_latest(Sample<T>& into) noexcept override { return ring_.try_pop(into); }
@@ -142,13 +142,13 @@ class QueueChannel final : public Channel<T> {
 template <class T>
 std::unique_ptr<Channel<T>> make_channel(ChannelKind kind, std::size_t capacity) {
   switch (kind) {
-    case ChannelKind::direct:
+    case ChannelKind::kDirect:
       return std::make_unique<DirectChannel<T>>();
-    case ChannelKind::latest:
+    case ChannelKind::kLatest:
       return std::make_unique<LatestChannel<T>>();
-    case ChannelKind::queue:
+    case ChannelKind::kQueue:
       return std::make_unique<QueueChannel<T>>(capacity);
-    case ChannelKind::delay:
+    case ChannelKind::kDelay:
       return std::make_unique<DelayChannel<T>>();
   }
   return nullptr;

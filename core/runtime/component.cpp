@@ -10,13 +10,13 @@ namespace ganglion {
 
 const char* to_string(State state) {
   switch (state) {
-    case State::unconfigured:
+    case State::kUnconfigured:
       return "unconfigured";
-    case State::inactive:
+    case State::kInactive:
       return "inactive";
-    case State::active:
+    case State::kActive:
       return "active";
-    case State::error:
+    case State::kError:
       return "error";
   }
   return "?";
@@ -24,13 +24,13 @@ const char* to_string(State state) {
 
 const char* to_string(LogLevel level) {
   switch (level) {
-    case LogLevel::debug:
+    case LogLevel::kDebug:
       return "debug";
-    case LogLevel::info:
+    case LogLevel::kInfo:
       return "info";
-    case LogLevel::warning:
+    case LogLevel::kWarning:
       return "warning";
-    case LogLevel::error:
+    case LogLevel::kError:
       return "error";
   }
   return "?";
@@ -38,13 +38,13 @@ const char* to_string(LogLevel level) {
 
 const char* to_string(ChannelKind kind) {
   switch (kind) {
-    case ChannelKind::direct:
+    case ChannelKind::kDirect:
       return "direct";
-    case ChannelKind::latest:
+    case ChannelKind::kLatest:
       return "latest";
-    case ChannelKind::queue:
+    case ChannelKind::kQueue:
       return "queue";
-    case ChannelKind::delay:
+    case ChannelKind::kDelay:
       return "delay";
   }
   return "?";
@@ -60,13 +60,13 @@ PortBase::PortBase(Component* owner, std::string name, std::string doc, PortDire
 
 InputBase::InputBase(Component* owner, std::string name, std::string doc, const char* type_name,
                      InputOptions options)
-    : PortBase(owner, std::move(name), std::move(doc), PortDirection::input, type_name),
+    : PortBase(owner, std::move(name), std::move(doc), PortDirection::kInput, type_name),
       options_(options) {
   owner->register_port(this, this, nullptr);
 }
 
 OutputBase::OutputBase(Component* owner, std::string name, std::string doc, const char* type_name)
-    : PortBase(owner, std::move(name), std::move(doc), PortDirection::output, type_name) {
+    : PortBase(owner, std::move(name), std::move(doc), PortDirection::kOutput, type_name) {
   owner->register_port(this, nullptr, this);
 }
 
@@ -117,7 +117,7 @@ void Component::require_state(State expected, const char* what) const {
 }
 
 void Component::configure(const Params& params) {
-  require_state(State::unconfigured, "configure");
+  require_state(State::kUnconfigured, "configure");
   try {
     on_configure(params);
   } catch (const ConfigError& e) {
@@ -128,40 +128,41 @@ void Component::configure(const Params& params) {
   } catch (const std::exception& e) {
     throw ConfigError(label() + ": configure failed: " + e.what());
   }
-  state_.store(State::inactive, std::memory_order_release);
+  state_.store(State::kInactive, std::memory_order_release);
 }
 
 void Component::activate() {
-  require_state(State::inactive, "activate");
+  require_state(State::kInactive, "activate");
   fault_reason_[0] = '\0';
   on_activate();
-  state_.store(State::active, std::memory_order_release);
+  state_.store(State::kActive, std::memory_order_release);
 }
 
 void Component::deactivate() {
-  require_state(State::active, "deactivate");
+  require_state(State::kActive, "deactivate");
   on_deactivate();
-  state_.store(State::inactive, std::memory_order_release);
+  state_.store(State::kInactive, std::memory_order_release);
 }
 
 void Component::cleanup() {
-  require_state(State::inactive, "clean up");
+  require_state(State::kInactive, "clean up");
   on_cleanup();
-  state_.store(State::unconfigured, std::memory_order_release);
+  state_.store(State::kUnconfigured, std::memory_order_release);
 }
 
 void Component::reset() {
-  require_state(State::error, "reset");
+  require_state(State::kError, "reset");
   on_cleanup();
   fault_reason_[0] = '\0';
-  state_.store(State::unconfigured, std::memory_order_release);
+  state_.store(State::kUnconfigured, std::memory_order_release);
 }
 
 UpdateStatus Component::step(const Tick& tick) noexcept {
   now_ns_ = tick.time_ns;
   const UpdateStatus status = update(tick);
-  if (status == UpdateStatus::fault && state() != State::error) fault("update() reported a fault");
-  return state() == State::error ? UpdateStatus::fault : status;
+  if (status == UpdateStatus::kFault && state() != State::kError)
+    fault("update() reported a fault");
+  return state() == State::kError ? UpdateStatus::kFault : status;
 }
 
 void Component::step_advance(const Tick& tick) noexcept {
@@ -171,8 +172,8 @@ void Component::step_advance(const Tick& tick) noexcept {
 
 void Component::fault(const char* reason) noexcept {
   std::snprintf(fault_reason_, sizeof fault_reason_, "%s", reason);
-  state_.store(State::error, std::memory_order_release);
-  log(LogLevel::error, "fault: %s", reason);
+  state_.store(State::kError, std::memory_order_release);
+  log(LogLevel::kError, "fault: %s", reason);
 }
 
 void Component::log(LogLevel level, const char* format, ...) noexcept {

@@ -29,15 +29,15 @@
 namespace ganglion {
 
 /// Lifecycle states.
-enum class State : std::uint8_t { unconfigured, inactive, active, error };
+enum class State : std::uint8_t { kUnconfigured, kInactive, kActive, kError };
 
 /// "unconfigured", "inactive", "active", "error".
 const char* to_string(State state);
 
 /// What update() reports to its executor.
 enum class UpdateStatus : std::uint8_t {
-  ok,     ///< outputs written as usual
-  fault,  ///< the component cannot go on; it has called fault() or will be put in error
+  kOk,     ///< outputs written as usual
+  kFault,  ///< the component cannot go on; it has called fault() or will be put in error
 };
 
 /// Base class of every component.
@@ -86,6 +86,12 @@ class Component {
   void step_advance(const Tick& tick) noexcept;
   /// Enters `error` with a reason (copied into a fixed buffer; RT-safe).
   void fault(const char* reason) noexcept;
+  /// fault(reason), then UpdateStatus::kFault, so that a tick that cannot go
+  /// on ends in one line: `if (bad) return fail("state is not finite");`.
+  UpdateStatus fail(const char* reason) noexcept {
+    fault(reason);
+    return UpdateStatus::kFault;
+  }
 
   /// All ports, in declaration order.
   const std::vector<PortBase*>& ports() const { return ports_; }
@@ -131,7 +137,7 @@ class Component {
 
   std::string name_ = "unnamed";
   std::string type_ = "unknown";
-  std::atomic<State> state_{State::unconfigured};
+  std::atomic<State> state_{State::kUnconfigured};
   std::vector<PortBase*> ports_;
   std::vector<InputBase*> inputs_;
   std::vector<OutputBase*> outputs_;

@@ -42,7 +42,7 @@ RunStatus DeterministicExecutor::run_for(std::int64_t duration_ns) {
     if (r.faults > 0) {
       status.faulted = true;
       for (Component* c : groups[best].order) {
-        if (c->state() == State::error) {
+        if (c->state() == State::kError) {
           status.fault = c->name() + ": " + c->fault_reason();
           break;
         }

@@ -22,7 +22,7 @@ std::string port_list(const Component& c, PortDirection direction) {
 }
 
 const char* direction_name(PortDirection d) {
-  return d == PortDirection::input ? "input" : "output";
+  return d == PortDirection::kInput ? "input" : "output";
 }
 
 }  // namespace
@@ -33,11 +33,11 @@ std::int64_t period_ns(const RateGroupSpec& group) {
 
 const char* to_string(ConnectionPolicy policy) {
   switch (policy) {
-    case ConnectionPolicy::latest:
+    case ConnectionPolicy::kLatest:
       return "latest";
-    case ConnectionPolicy::queue:
+    case ConnectionPolicy::kQueue:
       return "queue";
-    case ConnectionPolicy::delay:
+    case ConnectionPolicy::kDelay:
       return "delay";
   }
   return "?";
@@ -147,7 +147,7 @@ Graph::Endpoint Graph::resolve(const std::string& endpoint, PortDirection expect
     throw GraphError(
         "connection '" + connection + "': '" + endpoint + "' is an " +
         direction_name(port->direction()) + ", expected an " + direction_name(expected) +
-        (expected == PortDirection::output ? " on the left of '->'" : " on the right of '->'"));
+        (expected == PortDirection::kOutput ? " on the left of '->'" : " on the right of '->'"));
   }
   return Endpoint{node_index(*c), port};
 }
@@ -155,8 +155,8 @@ Graph::Endpoint Graph::resolve(const std::string& endpoint, PortDirection expect
 void Graph::connect(const std::string& from, const std::string& to, ConnectionOptions options) {
   const std::string connection = from + " -> " + to;
   if (finalized_) throw GraphError("connection '" + connection + "': graph already finalized");
-  const Endpoint out = resolve(from, PortDirection::output, connection);
-  const Endpoint in = resolve(to, PortDirection::input, connection);
+  const Endpoint out = resolve(from, PortDirection::kOutput, connection);
+  const Endpoint in = resolve(to, PortDirection::kInput, connection);
   if (std::string_view(out.port->type_name()) != in.port->type_name()) {
     throw GraphError("connection '" + connection + "': type mismatch: output '" + from +
                      "' carries " + out.port->type_name() + ", input '" + to + "' expects " +
@@ -169,18 +169,18 @@ void Graph::connect(const std::string& from, const std::string& to, ConnectionOp
     }
   }
   const bool same_group = nodes_[out.node].group == nodes_[in.node].group;
-  ChannelKind kind = ChannelKind::direct;
+  ChannelKind kind = ChannelKind::kDirect;
   switch (options.policy) {
-    case ConnectionPolicy::latest:
-      kind = same_group ? ChannelKind::direct : ChannelKind::latest;
+    case ConnectionPolicy::kLatest:
+      kind = same_group ? ChannelKind::kDirect : ChannelKind::kLatest;
       break;
-    case ConnectionPolicy::queue:
+    case ConnectionPolicy::kQueue:
       if (options.capacity == 0) {
         throw GraphError("connection '" + connection + "': queue capacity must be >= 1, found 0");
       }
-      kind = ChannelKind::queue;
+      kind = ChannelKind::kQueue;
       break;
-    case ConnectionPolicy::delay:
+    case ConnectionPolicy::kDelay:
       if (!same_group) {
         throw GraphError("connection '" + connection +
                          "': delay connects components of one group; '" +
@@ -188,20 +188,20 @@ void Graph::connect(const std::string& from, const std::string& to, ConnectionOp
                          groups_[nodes_[in.node].group].spec.name +
                          "' differ (across groups use latest or queue)");
       }
-      kind = ChannelKind::delay;
+      kind = ChannelKind::kDelay;
       break;
   }
   auto& output = static_cast<OutputBase&>(*out.port);
   auto& input = static_cast<InputBase&>(*in.port);
   channels_.push_back(output.connect_to(input, kind, options.capacity));
   ChannelBase* channel = channels_.back().get();
-  if (kind == ChannelKind::delay)
+  if (kind == ChannelKind::kDelay)
     groups_[nodes_[out.node].group].end_tick_channels.push_back(channel);
   connections_.push_back(ConnectionInfo{from, to, options, kind, channel});
 }
 
 OutputBase& Graph::output_port(const std::string& output, const char* type_name) const {
-  const Endpoint e = resolve(output, PortDirection::output, "tap " + output);
+  const Endpoint e = resolve(output, PortDirection::kOutput, "tap " + output);
   if (std::string_view(e.port->type_name()) != type_name) {
     throw GraphError("tap '" + output + "': output carries " + e.port->type_name() +
                      ", tap expects " + type_name);
@@ -212,7 +212,7 @@ OutputBase& Graph::output_port(const std::string& output, const char* type_name)
 InputBase& Graph::feed_port(const std::string& input, const char* type_name) {
   const std::string what = "feed '" + input + "'";
   if (finalized_) throw GraphError(what + ": graph already finalized");
-  const Endpoint e = resolve(input, PortDirection::input, what);
+  const Endpoint e = resolve(input, PortDirection::kInput, what);
   if (std::string_view(e.port->type_name()) != type_name) {
     throw GraphError(what + ": input expects " + std::string(e.port->type_name()) +
                      ", the feed carries " + type_name);
@@ -223,12 +223,12 @@ InputBase& Graph::feed_port(const std::string& input, const char* type_name) {
                        "'; an input takes one connection");
     }
   }
-  connections_.push_back(ConnectionInfo{"<feed>", input, {}, ChannelKind::latest, nullptr});
+  connections_.push_back(ConnectionInfo{"<feed>", input, {}, ChannelKind::kLatest, nullptr});
   return static_cast<InputBase&>(*e.port);
 }
 
 std::unique_ptr<RecordingTap> Graph::record(const std::string& output, std::size_t capacity) {
-  const Endpoint e = resolve(output, PortDirection::output, "record " + output);
+  const Endpoint e = resolve(output, PortDirection::kOutput, "record " + output);
   auto tap = static_cast<OutputBase&>(*e.port).make_recording_tap(capacity);
   if (!tap) {
     throw GraphError("record '" + output + "': values of type " + e.port->type_name() +
@@ -262,9 +262,9 @@ void Graph::schedule_group(std::size_t group) {
   std::vector<std::vector<std::size_t>> successors(nodes_.size());
   std::vector<std::size_t> indegree(nodes_.size(), 0);
   for (const auto& c : connections_) {
-    if (c.kind == ChannelKind::delay || c.kind == ChannelKind::latest) continue;
-    const Endpoint out = resolve(c.from, PortDirection::output, c.from + " -> " + c.to);
-    const Endpoint in = resolve(c.to, PortDirection::input, c.from + " -> " + c.to);
+    if (c.kind == ChannelKind::kDelay || c.kind == ChannelKind::kLatest) continue;
+    const Endpoint out = resolve(c.from, PortDirection::kOutput, c.from + " -> " + c.to);
+    const Endpoint in = resolve(c.to, PortDirection::kInput, c.from + " -> " + c.to);
     if (nodes_[out.node].group != group || nodes_[in.node].group != group) continue;
     if (!static_cast<InputBase*>(in.port)->options().feedthrough) continue;
     successors[out.node].push_back(in.node);

@@ -47,14 +47,14 @@ struct RateGroupSpec {
 std::int64_t period_ns(const RateGroupSpec& group);
 
 /// Connection policy (see channel.hpp).
-enum class ConnectionPolicy { latest, queue, delay };
+enum class ConnectionPolicy { kLatest, kQueue, kDelay };
 
 /// "latest", "queue", "delay".
 const char* to_string(ConnectionPolicy policy);
 
 /// How a connection delivers: policy and, for queues, capacity.
 struct ConnectionOptions {
-  ConnectionPolicy policy = ConnectionPolicy::latest;
+  ConnectionPolicy policy = ConnectionPolicy::kLatest;
   std::size_t capacity = 0;  ///< queue only: samples held (>= 1)
 };
 
@@ -63,8 +63,8 @@ struct ConnectionInfo {
   std::string from;  ///< "component.port" of the output
   std::string to;    ///< "component.port" of the input
   ConnectionOptions options;
-  ChannelKind kind = ChannelKind::direct;  ///< mechanism chosen by the graph
-  ChannelBase* channel = nullptr;          ///< owned by the graph
+  ChannelKind kind = ChannelKind::kDirect;  ///< mechanism chosen by the graph
+  ChannelBase* channel = nullptr;           ///< owned by the graph
 };
 
 /// A rate group as the executors run it.

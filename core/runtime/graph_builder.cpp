@@ -40,7 +40,7 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
   const std::string head = owner + ": parameter '" + spec.name + "' must be ";
   const std::string found = ", found " + as_written(raw);
   ParamValue value;
-  if (spec.type == ParamType::real_vector) {
+  if (spec.type == ParamType::kRealVector) {
     if (!raw.is_list) fail_at(raw.where, head + "a list of numbers" + found);
     std::vector<double> v;
     for (const auto& item : raw.list) {
@@ -49,34 +49,34 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
       v.push_back(x);
     }
     value = std::move(v);
-  } else if (spec.type == ParamType::string_vector) {
+  } else if (spec.type == ParamType::kStringVector) {
     if (!raw.is_list) fail_at(raw.where, head + "a list of strings" + found);
     value = raw.list;
   } else {
     if (raw.is_list) fail_at(raw.where, head + "a single " + to_string(spec.type) + found);
     switch (spec.type) {
-      case ParamType::boolean:
+      case ParamType::kBoolean:
         if (raw.scalar != "true" && raw.scalar != "false") {
           fail_at(raw.where, head + "true or false" + found);
         }
         value = raw.scalar == "true";
         break;
-      case ParamType::integer: {
+      case ParamType::kInteger: {
         std::int64_t i = 0;
         if (!parse_integer(raw.scalar, i)) fail_at(raw.where, head + "an integer" + found);
         value = i;
         break;
       }
-      case ParamType::real: {
+      case ParamType::kReal: {
         double x = 0;
         if (!parse_real(raw.scalar, x)) fail_at(raw.where, head + "a number" + found);
         value = x;
         break;
       }
-      case ParamType::string:
+      case ParamType::kString:
         value = raw.scalar;
         break;
-      case ParamType::path: {
+      case ParamType::kPath: {
         // Relative to the config file that wrote it; --set values to the working directory.
         std::filesystem::path p(raw.scalar);
         if (p.is_relative() && raw.where.line > 0) {
@@ -85,8 +85,8 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
         value = p.lexically_normal().string();
         break;
       }
-      case ParamType::real_vector:
-      case ParamType::string_vector:
+      case ParamType::kRealVector:
+      case ParamType::kStringVector:
         break;  // handled above
     }
   }
@@ -198,7 +198,8 @@ std::vector<std::shared_ptr<Service>> make_services(const GraphSpec& spec,
       const std::vector<std::string> sections = registry.service_names();
       known.insert(known.end(), sections.begin(), sections.end());
       std::string graph_keys, section_keys;
-      for (const auto& k : graph_top_level_keys()) graph_keys += (graph_keys.empty() ? "" : ", ") + k;
+      for (const auto& k : graph_top_level_keys())
+        graph_keys += (graph_keys.empty() ? "" : ", ") + k;
       for (const auto& k : sections) section_keys += (section_keys.empty() ? "" : ", ") + k;
       fail_at(section.where, "unknown key '" + section.name + "' in the top level" +
                                  did_you_mean(section.name, known) + "; expected one of: " +

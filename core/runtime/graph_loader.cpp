@@ -24,7 +24,7 @@ ConnectionOptions parse_connection_policy(const std::string& text) {
   ConnectionOptions o;
   if (text == "latest") return o;
   if (text == "delay(1)" || text == "delay") {
-    o.policy = ConnectionPolicy::delay;
+    o.policy = ConnectionPolicy::kDelay;
     return o;
   }
   if (text.rfind("queue(", 0) == 0 && text.back() == ')') {
@@ -36,7 +36,7 @@ ConnectionOptions parse_connection_policy(const std::string& text) {
     } catch (...) {
     }
     if (used == n.size() && cap >= 1 && cap <= (1 << 24)) {
-      o.policy = ConnectionPolicy::queue;
+      o.policy = ConnectionPolicy::kQueue;
       o.capacity = static_cast<std::size_t>(cap);
       return o;
     }
@@ -48,11 +48,11 @@ ConnectionOptions parse_connection_policy(const std::string& text) {
 
 std::string to_string(const ConnectionOptions& o) {
   switch (o.policy) {
-    case ConnectionPolicy::latest:
+    case ConnectionPolicy::kLatest:
       return "latest";
-    case ConnectionPolicy::queue:
+    case ConnectionPolicy::kQueue:
       return "queue(" + std::to_string(o.capacity) + ")";
-    case ConnectionPolicy::delay:
+    case ConnectionPolicy::kDelay:
       return "delay(1)";
   }
   return "?";

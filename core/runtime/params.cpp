@@ -10,19 +10,19 @@ namespace ganglion {
 
 const char* to_string(ParamType type) {
   switch (type) {
-    case ParamType::boolean:
+    case ParamType::kBoolean:
       return "bool";
-    case ParamType::integer:
+    case ParamType::kInteger:
       return "int";
-    case ParamType::real:
+    case ParamType::kReal:
       return "real";
-    case ParamType::string:
+    case ParamType::kString:
       return "string";
-    case ParamType::real_vector:
+    case ParamType::kRealVector:
       return "real[]";
-    case ParamType::string_vector:
+    case ParamType::kStringVector:
       return "string[]";
-    case ParamType::path:
+    case ParamType::kPath:
       return "path";
   }
   return "?";
@@ -58,6 +58,83 @@ std::string to_string(const ParamValue& value) {
   return s.str();
 }
 
+bool ParamSpec::has_range() const {
+  return type == ParamType::kInteger || type == ParamType::kReal || type == ParamType::kRealVector;
+}
+
+namespace param {
+
+Builder::Builder(std::string name, ParamType type, std::optional<ParamValue> default_value) {
+  spec_.name = std::move(name);
+  spec_.type = type;
+  spec_.default_value = std::move(default_value);
+}
+
+Builder Builder::range(double lo, double hi) const {
+  Builder b = *this;
+  b.spec_.min = lo;
+  b.spec_.max = hi;
+  return b;
+}
+
+Builder Builder::min(double lo) const {
+  return range(lo, std::numeric_limits<double>::infinity());
+}
+
+Builder Builder::unit(std::string unit) const {
+  Builder b = *this;
+  b.spec_.unit = std::move(unit);
+  return b;
+}
+
+Builder Builder::doc(std::string doc) const {
+  Builder b = *this;
+  b.spec_.doc = std::move(doc);
+  return b;
+}
+
+Builder boolean(std::string name, bool default_value) {
+  return {std::move(name), ParamType::kBoolean, default_value};
+}
+Builder integer(std::string name) {
+  return {std::move(name), ParamType::kInteger, std::nullopt};
+}
+Builder integer(std::string name, std::int64_t default_value) {
+  return {std::move(name), ParamType::kInteger, default_value};
+}
+Builder real(std::string name) {
+  return {std::move(name), ParamType::kReal, std::nullopt};
+}
+Builder real(std::string name, double default_value) {
+  return {std::move(name), ParamType::kReal, default_value};
+}
+Builder string(std::string name) {
+  return {std::move(name), ParamType::kString, std::nullopt};
+}
+Builder string(std::string name, std::string default_value) {
+  return {std::move(name), ParamType::kString, std::move(default_value)};
+}
+Builder real_vector(std::string name) {
+  return {std::move(name), ParamType::kRealVector, std::nullopt};
+}
+Builder real_vector(std::string name, std::vector<double> default_value) {
+  return {std::move(name), ParamType::kRealVector, std::move(default_value)};
+}
+Builder string_vector(std::string name) {
+  return {std::move(name), ParamType::kStringVector, std::nullopt};
+}
+Builder string_vector(std::string name, std::vector<std::string> default_value) {
+  return {std::move(name), ParamType::kStringVector, std::move(default_value)};
+}
+Builder path(std::string name) {
+  return {std::move(name), ParamType::kPath, std::nullopt};
+}
+Builder path(std::string name, std::string default_value) {
+  return {std::move(name), ParamType::kPath, std::move(default_value)};
+}
+
+}  // namespace param
+
 Params& Params::set(const std::string& name, ParamValue value) {
   values_[name] = std::move(value);
   return *this;
@@ -84,33 +161,33 @@ void Params::wrong_type(const std::string& name, ParamType expected) const {
 bool Params::boolean(const std::string& name) const {
   const ParamValue& v = get(name);
   if (const bool* b = std::get_if<bool>(&v)) return *b;
-  wrong_type(name, ParamType::boolean);
+  wrong_type(name, ParamType::kBoolean);
 }
 
 std::int64_t Params::integer(const std::string& name) const {
   const ParamValue& v = get(name);
   if (const auto* i = std::get_if<std::int64_t>(&v)) return *i;
-  wrong_type(name, ParamType::integer);
+  wrong_type(name, ParamType::kInteger);
 }
 
 double Params::real(const std::string& name) const {
   const ParamValue& v = get(name);
   if (const auto* d = std::get_if<double>(&v)) return *d;
   if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
-  wrong_type(name, ParamType::real);
+  wrong_type(name, ParamType::kReal);
 }
 
 const std::string& Params::string(const std::string& name) const {
   const ParamValue& v = get(name);
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
-  wrong_type(name, ParamType::string);
+  wrong_type(name, ParamType::kString);
 }
 
 std::vector<double> Params::reals(const std::string& name,
                                   std::optional<std::size_t> expected_size) const {
   const ParamValue& v = get(name);
   const auto* r = std::get_if<std::vector<double>>(&v);
-  if (r == nullptr) wrong_type(name, ParamType::real_vector);
+  if (r == nullptr) wrong_type(name, ParamType::kRealVector);
   if (expected_size && r->size() != *expected_size) {
     throw ConfigError(owner_ + ": parameter '" + name + "' has " + std::to_string(r->size()) +
                       " entries, expected " + std::to_string(*expected_size));
@@ -136,7 +213,7 @@ std::vector<std::string> Params::strings(const std::string& name,
                                          std::optional<std::size_t> expected_size) const {
   const ParamValue& v = get(name);
   const auto* r = std::get_if<std::vector<std::string>>(&v);
-  if (r == nullptr) wrong_type(name, ParamType::string_vector);
+  if (r == nullptr) wrong_type(name, ParamType::kStringVector);
   if (expected_size && r->size() != *expected_size) {
     throw ConfigError(owner_ + ": parameter '" + name + "' has " + std::to_string(r->size()) +
                       " entries, expected " + std::to_string(*expected_size));
@@ -151,8 +228,8 @@ namespace {
 bool coerce(const ParamSpec& spec, ParamValue& value) {
   const ParamType found = type_of(value);
   if (found == spec.type) return true;
-  if (spec.type == ParamType::path && found == ParamType::string) return true;
-  if (spec.type == ParamType::real && found == ParamType::integer) {
+  if (spec.type == ParamType::kPath && found == ParamType::kString) return true;
+  if (spec.type == ParamType::kReal && found == ParamType::kInteger) {
     value = static_cast<double>(std::get<std::int64_t>(value));
     return true;
   }

@@ -18,7 +18,7 @@ namespace ganglion {
 /// The types a parameter can have. A `path` is a string naming a file; the
 /// graph builder resolves a relative path against the directory of the
 /// config file that wrote it (or the working directory for --set).
-enum class ParamType { boolean, integer, real, string, real_vector, string_vector, path };
+enum class ParamType { kBoolean, kInteger, kReal, kString, kRealVector, kStringVector, kPath };
 
 /// "bool", "int", "real", "string", "real[]", "string[]", "path".
 const char* to_string(ParamType type);
@@ -34,17 +34,71 @@ ParamType type_of(const ParamValue& value);
 /// Human-readable rendering of a value ("3.5", "[1, 2]", "'text'").
 std::string to_string(const ParamValue& value);
 
-/// Declaration of one parameter of a component type.
+/// Declaration of one parameter of a component type. Write specs with the
+/// named builders of namespace `param` below rather than as positional
+/// aggregates:
+///
+///     param::real_vector("kp").min(0.0).unit("N*m/rad").doc("proportional gain per joint")
+///     param::boolean("friction", true).doc("add the model's joint friction")
 struct ParamSpec {
-  std::string name;                         ///< e.g. "kp"
-  ParamType type = ParamType::real;         ///< value type
-  std::optional<ParamValue> default_value;  ///< none: the parameter is required
-  double min =
-      -std::numeric_limits<double>::infinity();  ///< inclusive, for numbers and each element
-  double max = std::numeric_limits<double>::infinity();  ///< inclusive
-  std::string unit;                                      ///< e.g. "N*m/rad"; empty if dimensionless
-  std::string doc;                                       ///< one line
+  /// e.g. "kp"
+  std::string name;
+  /// The value type.
+  ParamType type = ParamType::kReal;
+  /// None: the parameter is required.
+  std::optional<ParamValue> default_value;
+  /// Inclusive bounds, for numbers and for each element of a real vector;
+  /// infinite where unbounded (and unused by the other types).
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  /// e.g. "N*m/rad"; empty if dimensionless.
+  std::string unit;
+  /// One line.
+  std::string doc;
+
+  /// True for the types a range applies to (int, real, real[]).
+  bool has_range() const;
 };
+
+/// Named builders of ParamSpec. Each factory names the type; the one-argument
+/// form declares a required parameter, the two-argument form an optional one
+/// with its default. The chained setters return a copy, and a Builder
+/// converts to the ParamSpec it holds.
+namespace param {
+
+class Builder {
+ public:
+  Builder(std::string name, ParamType type, std::optional<ParamValue> default_value);
+  /// Inclusive range [lo, hi] of a number, or of each element of a real vector.
+  Builder range(double lo, double hi) const;
+  /// Inclusive lower bound only (upper: +inf).
+  Builder min(double lo) const;
+  /// The unit, e.g. "N*m/rad", "1/s^2", "(m, rad)".
+  Builder unit(std::string unit) const;
+  /// The one-line description `ganglion list` prints.
+  Builder doc(std::string doc) const;
+  operator ParamSpec() const { return spec_; }  // NOLINT(google-explicit-constructor)
+
+ private:
+  ParamSpec spec_;
+};
+
+Builder boolean(std::string name, bool default_value);
+Builder integer(std::string name);
+Builder integer(std::string name, std::int64_t default_value);
+Builder real(std::string name);
+Builder real(std::string name, double default_value);
+Builder string(std::string name);
+Builder string(std::string name, std::string default_value);
+Builder real_vector(std::string name);
+Builder real_vector(std::string name, std::vector<double> default_value);
+Builder string_vector(std::string name);
+Builder string_vector(std::string name, std::vector<std::string> default_value);
+/// A file name, resolved against the directory of the config that wrote it.
+Builder path(std::string name);
+Builder path(std::string name, std::string default_value);
+
+}  // namespace param
 
 /// A set of named parameter values. Getters throw ConfigError naming the
 /// owner (set with set_owner, e.g. "controllers.pd 'arm'") on a missing

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/command.hpp"
 #include "runtime/component_type.hpp"
 #include "runtime/service.hpp"
 #include "runtime/version.hpp"
@@ -26,11 +27,12 @@ namespace ganglion {
 
 /// What a plugin declares about itself.
 struct PluginDescriptor {
-  std::string name;                  ///< plugin name, e.g. "ganglion_controllers"
-  std::string version;               ///< the plugin's own version
-  std::uint32_t abi_version = 0;     ///< kRuntimeAbiVersion the plugin was built against
-  std::vector<ComponentType> types;  ///< component types, role-prefixed names
+  std::string name;                   ///< plugin name, e.g. "ganglion_controllers"
+  std::string version;                ///< the plugin's own version
+  std::uint32_t abi_version = 0;      ///< kRuntimeAbiVersion the plugin was built against
+  std::vector<ComponentType> types;   ///< component types, role-prefixed names
   std::vector<ServiceType> services;  ///< services, by the config section each handles
+  std::vector<CommandType> commands;  ///< subcommands of the `ganglion` program
 
   PluginDescriptor() = default;
   /// `return {"name", "1.0.0", kRuntimeAbiVersion, {types...}};` (services optional).

@@ -4,6 +4,7 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <sstream>
@@ -118,7 +119,13 @@ const LoadedPlugin& PluginRegistry::load(const fs::path& path) {
                         " and " + provider);
     }
   }
-  LoadedPlugin record{descriptor.name, descriptor.version, canonical, {}, {}};
+  for (const CommandType& c : descriptor.commands) {
+    if (commands_.count(c.name) != 0) {
+      throw ConfigError("command '" + c.name + "' is provided by two plugins, the second " +
+                        provider);
+    }
+  }
+  LoadedPlugin record{descriptor.name, descriptor.version, canonical, {}, {}, {}};
   std::shared_ptr<const void> keep(lib, &lib->library);
   for (ComponentType& t : descriptor.types) {
     record.types.push_back(t.name);
@@ -131,6 +138,12 @@ const LoadedPlugin& PluginRegistry::load(const fs::path& path) {
     s.library = keep;
     const std::string section = s.section;
     services_.emplace(section, ServiceEntry{std::move(s), provider});
+  }
+  for (CommandType& c : descriptor.commands) {
+    record.commands.push_back(c.name);
+    c.library = keep;
+    const std::string name = c.name;
+    commands_.emplace(name, std::move(c));
   }
   libraries_.push_back(std::move(lib));
   plugins_.push_back(std::move(record));
@@ -168,8 +181,8 @@ const ComponentType& PluginRegistry::type(const std::string& name) const {
 void PluginRegistry::add_service(ServiceType type, const std::string& provider) {
   const auto it = services_.find(type.section);
   if (it != services_.end()) {
-    throw ConfigError("service '" + type.section + "' is provided by both " +
-                      it->second.provider + " and " + provider);
+    throw ConfigError("service '" + type.section + "' is provided by both " + it->second.provider +
+                      " and " + provider);
   }
   const std::string section = type.section;
   services_.emplace(section, ServiceEntry{std::move(type), provider});
@@ -199,6 +212,54 @@ std::shared_ptr<Service> PluginRegistry::make_service(const ServiceSection& sect
   // The deleter holds the plugin library, so the service's code outlives it.
   std::shared_ptr<const void> keep = type.library;
   return std::shared_ptr<Service>(made.release(), [keep](Service* s) { delete s; });
+}
+
+std::vector<std::string> PluginRegistry::load_all(const std::vector<fs::path>& dirs) {
+  std::vector<std::string> failures;
+  for (const fs::path& dir : dirs.empty() ? default_search_path() : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() == ".so") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      try {
+        load(f);
+      } catch (const ConfigError& e) {
+        failures.emplace_back(e.what());
+      }
+    }
+  }
+  return failures;
+}
+
+bool PluginRegistry::has_command(const std::string& name) const {
+  return commands_.count(name) != 0;
+}
+
+std::vector<std::pair<std::string, std::string>> PluginRegistry::commands() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [name, c] : commands_) out.emplace_back(name, c.doc);
+  return out;
+}
+
+int PluginRegistry::run_command(const std::string& name, const std::vector<std::string>& args,
+                                std::ostream& out, std::ostream& err) const {
+  const auto it = commands_.find(name);
+  if (it == commands_.end()) throw ConfigError("no loaded plugin provides the command '" + name + "'");
+  // The exception object and its message may live in the plugin's code and
+  // data: copy the message into a runtime-owned error while both exist.
+  std::string message;
+  try {
+    return it->second.main(args, out, err);
+  } catch (const std::exception& e) {
+    message = e.what();
+  } catch (...) {
+    message = "the command threw an exception that is not a std::exception";
+  }
+  throw ConfigError(message);
 }
 
 }  // namespace ganglion

@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/plugin.hpp"
@@ -32,6 +33,7 @@ struct LoadedPlugin {
   std::filesystem::path path;
   std::vector<std::string> types;     ///< names of the types it provides
   std::vector<std::string> services;  ///< sections of the services it provides
+  std::vector<std::string> commands;  ///< subcommands it provides
 };
 
 /// Registry of component types, from plugins or registered directly.
@@ -75,6 +77,21 @@ class PluginRegistry {
   /// Makes the service for `section` (kept alive with its plugin library).
   std::shared_ptr<Service> make_service(const ServiceSection& section) const;
 
+  /// Loads every plugin file (*.so) in `dirs` (default: the standard search
+  /// path), in name order per directory, skipping what is already loaded.
+  /// A file that fails to load does not stop the others: its message is
+  /// returned, one per failure.
+  std::vector<std::string> load_all(const std::vector<std::filesystem::path>& dirs);
+
+  /// True if a loaded plugin provides the subcommand `name`.
+  bool has_command(const std::string& name) const;
+  /// Every registered subcommand, sorted, with its one-line doc.
+  std::vector<std::pair<std::string, std::string>> commands() const;
+  /// Runs the subcommand `name` (see CommandType::main). What it throws is
+  /// rethrown as a ConfigError owned by the runtime, carrying the message.
+  int run_command(const std::string& name, const std::vector<std::string>& args,
+                  std::ostream& out, std::ostream& err) const;
+
   /// Plugins loaded so far, in load order.
   const std::vector<LoadedPlugin>& plugins() const { return plugins_; }
 
@@ -91,6 +108,7 @@ class PluginRegistry {
   };
   std::map<std::string, Entry> types_;
   std::map<std::string, ServiceEntry> services_;
+  std::map<std::string, CommandType> commands_;
   std::vector<LoadedPlugin> plugins_;
   std::vector<std::shared_ptr<Library>> libraries_;
 };

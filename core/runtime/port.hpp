@@ -26,7 +26,7 @@ namespace ganglion {
 class Component;
 
 /// Direction of a port.
-enum class PortDirection { input, output };
+enum class PortDirection { kInput, kOutput };
 
 /// Options of an input port.
 struct InputOptions {
@@ -42,9 +42,9 @@ struct InputOptions {
 
 /// Freshness of an input at the current tick.
 enum class Freshness {
-  never,  ///< nothing was ever received
-  fresh,  ///< a new sample arrived for this tick
-  stale,  ///< the value is from an earlier tick
+  kNever,  ///< nothing was ever received
+  kFresh,  ///< a new sample arrived for this tick
+  kStale,  ///< the value is from an earlier tick
 };
 
 /// Type-erased part of every port.
@@ -126,8 +126,8 @@ class Input final : public InputBase {
   const Sample<T>& sample() const noexcept { return sample_; }
   /// Whether the value is new at this tick, old, or was never written.
   Freshness freshness() const noexcept {
-    if (sample_.seq == 0) return Freshness::never;
-    return fresh_ ? Freshness::fresh : Freshness::stale;
+    if (sample_.seq == 0) return Freshness::kNever;
+    return fresh_ ? Freshness::kFresh : Freshness::kStale;
   }
   /// True if a new sample arrived for this tick.
   bool is_fresh() const noexcept { return fresh_; }
@@ -143,7 +143,7 @@ class Input final : public InputBase {
       popped_ = true;
       return true;
     }
-    return source_ != nullptr && source_->kind() == ChannelKind::queue && source_->pop(sample_);
+    return source_ != nullptr && source_->kind() == ChannelKind::kQueue && source_->pop(sample_);
   }
 
   bool connected() const noexcept override { return source_ != nullptr; }

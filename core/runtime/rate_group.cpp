@@ -21,22 +21,22 @@ GroupTickResult run_group_tick(ScheduledGroup& group, const Tick& tick,
   const std::size_t n = group.order.size();
   for (std::size_t i = 0; i < n; ++i) {
     Component* c = group.order[i];
-    if (c->state() != State::active) continue;
+    if (c->state() != State::kActive) continue;
     const std::int64_t t0 = timing != nullptr ? monotonic_ns() : 0;
     for (InputBase* in : c->inputs()) in->pull();
-    if (c->step(tick) == UpdateStatus::fault) ++result.faults;
+    if (c->step(tick) == UpdateStatus::kFault) ++result.faults;
     for (OutputBase* out : c->outputs()) out->flush();
     if (timing != nullptr) timing->scratch[i] = monotonic_ns() - t0;
   }
   for (std::size_t i = 0; i < n; ++i) {
     Component* c = group.order[i];
-    if (c->state() != State::active) continue;
+    if (c->state() != State::kActive) continue;
     const std::int64_t t0 = timing != nullptr ? monotonic_ns() : 0;
     for (InputBase* in : c->inputs()) {
       if (!in->options().feedthrough) in->pull();
     }
     c->step_advance(tick);
-    if (c->state() == State::error) ++result.faults;
+    if (c->state() == State::kError) ++result.faults;
     for (OutputBase* out : c->outputs()) out->flush();
     if (timing != nullptr) timing->histograms[i].add(timing->scratch[i] + monotonic_ns() - t0);
   }
@@ -68,7 +68,7 @@ void deactivate_all(Graph& graph) noexcept {
   auto& groups = graph.groups();
   for (auto g = groups.rbegin(); g != groups.rend(); ++g) {
     for (auto c = g->order.rbegin(); c != g->order.rend(); ++c) {
-      if ((*c)->state() != State::active) continue;
+      if ((*c)->state() != State::kActive) continue;
       try {
         (*c)->deactivate();
       } catch (const std::exception& e) {

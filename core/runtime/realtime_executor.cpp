@@ -69,11 +69,11 @@ void bump(std::atomic<std::uint64_t>& c, std::uint64_t by = 1) noexcept {
 
 const char* to_string(OverrunPolicy policy) {
   switch (policy) {
-    case OverrunPolicy::skip:
+    case OverrunPolicy::kSkip:
       return "skip";
-    case OverrunPolicy::catch_up:
+    case OverrunPolicy::kCatchUp:
       return "catch_up";
-    case OverrunPolicy::stop:
+    case OverrunPolicy::kStop:
       return "stop";
   }
   return "?";
@@ -219,7 +219,7 @@ void RealtimeExecutor::run_group(std::size_t index, Handshake& hs) noexcept {
     bump(st.ticks);
     if (result.faults > 0) {
       for (const Component* c : g.order) {
-        if (c->state() == State::error) {
+        if (c->state() == State::kError) {
           std::snprintf(r.reason, sizeof r.reason, "component '%s' faulted: %s", c->name().c_str(),
                         c->fault_reason());
           break;
@@ -244,13 +244,13 @@ void RealtimeExecutor::run_group(std::size_t index, Handshake& hs) noexcept {
     }
     const auto due = static_cast<std::uint64_t>((end - t0) / period);  // latest release <= end
     std::uint64_t next = due + 1;                                      // skip: keep the phase
-    if (options_.overrun == OverrunPolicy::catch_up) {
+    if (options_.overrun == OverrunPolicy::kCatchUp) {
       const std::uint64_t limit = static_cast<std::uint64_t>(options_.max_catch_up);
       next = due + 1 > k + 1 + limit ? due + 1 - limit : k + 1;
     }
     bump(st.skipped_releases, next - (k + 1));
     k = next;
-    if (options_.overrun == OverrunPolicy::stop &&
+    if (options_.overrun == OverrunPolicy::kStop &&
         consecutive >= static_cast<std::uint64_t>(options_.stop_after)) {
       std::snprintf(r.reason, sizeof r.reason,
                     "thread '%s' overran %llu consecutive periods (policy stop after %d)",

@@ -47,14 +47,14 @@
 namespace ganglion {
 
 /// What a group does when a tick overruns its period.
-enum class OverrunPolicy { skip, catch_up, stop };
+enum class OverrunPolicy { kSkip, kCatchUp, kStop };
 
 /// "skip", "catch_up", "stop".
 const char* to_string(OverrunPolicy policy);
 
 /// Options of the real-time executor.
 struct RealtimeOptions {
-  OverrunPolicy overrun = OverrunPolicy::skip;
+  OverrunPolicy overrun = OverrunPolicy::kSkip;
   int max_catch_up = 10;    ///< catch_up: missed releases run back to back, at most
   int stop_after = 10;      ///< stop: consecutive overruns that end the run
   bool lock_memory = true;  ///< mlockall(MCL_CURRENT | MCL_FUTURE)

@@ -194,11 +194,9 @@ class RecordingService final : public Service {
 }  // namespace
 
 ServiceType recording_service_type() {
-  return ServiceType{
-      nullptr,
-      "record",
-      "writes chosen output ports to one CSV at a chosen rate (non-real-time side)",
-      [](const ServiceSection& s) { return std::make_unique<RecordingService>(s); }};
+  return ServiceType{nullptr, "record",
+                     "writes chosen output ports to one CSV at a chosen rate (non-real-time side)",
+                     [](const ServiceSection& s) { return std::make_unique<RecordingService>(s); }};
 }
 
 }  // namespace ganglion

@@ -1,24 +1,83 @@
 #include "runtime/run.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <thread>
 
 #include "runtime/run_view.hpp"
 
 namespace ganglion {
 
-DeterministicRun run_deterministic(
-    Graph& graph, std::int64_t duration_ns,
-    const std::function<void(const DeterministicExecutor&)>& between, std::int64_t slice_ns) {
+namespace {
+
+void start_services(Graph& graph, const RunView& view) {
+  for (const auto& s : graph.services()) s->start(view);
+}
+
+void poll_services(Graph& graph) {
+  for (const auto& s : graph.services()) s->poll();
+}
+
+void stop_services(Graph& graph) {
+  for (const auto& s : graph.services()) s->stop();
+}
+
+// The real-time run's signal handling: the first SIGINT/SIGTERM asks the
+// executor to stop cleanly; a second one exits at once. Only
+// async-signal-safe calls in the handler (an atomic load, request_stop()'s
+// atomic store, _exit).
+std::atomic<RealtimeExecutor*> g_running{nullptr};
+std::atomic<int> g_signals{0};
+
+extern "C" void on_stop_signal(int) {
+  if (g_signals.fetch_add(1) >= 1) _exit(130);
+  if (RealtimeExecutor* e = g_running.load()) e->request_stop();
+}
+
+/// Installs the handlers for its lifetime and restores the previous ones.
+class StopSignals {
+ public:
+  explicit StopSignals(RealtimeExecutor& exec) {
+    g_signals.store(0);
+    g_running.store(&exec);
+    struct sigaction sa {};
+    sa.sa_handler = &on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  ~StopSignals() {
+    g_running.store(nullptr);
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  bool received() const { return g_signals.load() > 0; }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+}  // namespace
+
+DeterministicRun run_deterministic(Graph& graph, std::int64_t duration_ns,
+                                   const std::function<void(const DeterministicExecutor&)>& between,
+                                   std::int64_t slice_ns) {
   const auto wall0 = std::chrono::steady_clock::now();
   DeterministicExecutor exec(graph);
   exec.start();
   const DeterministicRunView view(exec, graph);
   try {
-    for (const auto& s : graph.services()) s->start(view);
+    start_services(graph, view);
   } catch (...) {
     exec.stop();
-    for (const auto& s : graph.services()) s->stop();
+    stop_services(graph);
     throw;
   }
   DeterministicRun run;
@@ -27,13 +86,50 @@ DeterministicRun run_deterministic(
     run.status.ticks += s.ticks;
     run.status.faulted = s.faulted;
     run.status.fault = s.fault;
-    for (const auto& service : graph.services()) service->poll();
+    poll_services(graph);
     if (between) between(exec);
   }
   exec.stop();
-  for (const auto& s : graph.services()) s->stop();
+  stop_services(graph);
   run.simulated_ns = exec.now_ns();
   run.tick_counts = exec.tick_counts();
+  run.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return run;
+}
+
+RealtimeRun run_realtime(Graph& graph, const RealtimeOptions& options, std::int64_t duration_ns,
+                         const std::function<void(const RealtimeExecutor&)>& between,
+                         const std::function<void(const RealtimeExecutor&)>& started) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RealtimeExecutor exec(graph, options);
+  RealtimeRun run;
+  {
+    const StopSignals signals(exec);
+    exec.start();
+    const RealtimeRunView view(exec, graph);
+    try {
+      start_services(graph, view);
+    } catch (...) {
+      exec.stop();
+      stop_services(graph);
+      throw;
+    }
+    if (started) started(exec);
+    while (!exec.stop_requested() && (duration_ns == 0 || exec.elapsed_ns() < duration_ns)) {
+      const std::int64_t left_ms =
+          duration_ns == 0 ? 100 : (duration_ns - exec.elapsed_ns()) / 1'000'000;
+      std::this_thread::sleep_for(std::chrono::milliseconds(std::clamp<std::int64_t>(left_ms, 1, 100)));
+      poll_services(graph);
+      if (between) between(exec);
+    }
+    exec.stop();
+    run.interrupted = signals.received();
+  }
+  if (between) between(exec);
+  stop_services(graph);
+  run.stop_reason = exec.stop_reason();
+  run.statistics = format_statistics(exec);
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;

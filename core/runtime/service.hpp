@@ -42,10 +42,10 @@ struct GroupStatistics;
 
 /// A top-level config section, as handed to a service's factory.
 struct ServiceSection {
-  std::string name;               ///< the key: "dds"
-  std::string file;               ///< the config file it was written in
-  const YAML::Node* node;         ///< its value (yaml-cpp; valid during make() only)
-  std::string config_directory;   ///< for resolving relative paths in the section
+  std::string name;              ///< the key: "dds"
+  std::string file;              ///< the config file it was written in
+  const YAML::Node* node;        ///< its value (yaml-cpp; valid during make() only)
+  std::string config_directory;  ///< for resolving relative paths in the section
 };
 
 /// What a service may ask of the run it is attached to. Valid from start()

@@ -54,7 +54,9 @@ struct CacheAlignedAllocator {
   T* allocate(std::size_t n) {
     return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kCacheLine)));
   }
-  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(kCacheLine)); }
+  void deallocate(T* p, std::size_t) noexcept {
+    ::operator delete(p, std::align_val_t(kCacheLine));
+  }
   template <class U>
   bool operator==(const CacheAlignedAllocator<U>&) const noexcept {
     return true;
@@ -87,7 +89,7 @@ class SpscRing {
 
   /// Consumer: moves the oldest item into `out`. Returns false when empty.
   bool try_pop(T& out) noexcept {
-    const std::size_t head = consumer_.head.load(std::memory_order_relaxed);  // own index
+    const std::size_t head = consumer_.head.load(std::memory_order_relaxed);   // own index
     if (head == producer_.tail.load(std::memory_order_acquire)) return false;  // empty
     out = storage_[head];
     consumer_.head.store(advance(head), std::memory_order_release);  // free the slot

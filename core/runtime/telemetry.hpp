@@ -20,7 +20,7 @@
 namespace ganglion {
 
 /// Severity of a log line.
-enum class LogLevel : std::uint8_t { debug, info, warning, error };
+enum class LogLevel : std::uint8_t { kDebug, kInfo, kWarning, kError };
 
 /// "debug", "info", "warning", "error".
 const char* to_string(LogLevel level);
@@ -31,7 +31,7 @@ struct LogRecord {
 
   std::int64_t time_ns = 0;         ///< release time of the tick that logged it
   const char* component = nullptr;  ///< name of the component (owned by it)
-  LogLevel level = LogLevel::info;
+  LogLevel level = LogLevel::kInfo;
   char text[kTextCapacity] = {};  ///< NUL-terminated, truncated if longer
 };
 

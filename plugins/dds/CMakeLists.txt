@@ -1,6 +1,6 @@
-# The DDS bridge over Cyclone DDS: the only place (with idl/ and the monitor)
-# that includes Cyclone. A static library the tests and `ganglion monitor`
-# link, and the ganglion_dds plugin that exports the `dds` service.
+# The DDS bridge over Cyclone DDS: the only place (with idl/) that includes
+# Cyclone. Static libraries the tests link, and the ganglion_dds plugin that
+# exports the `dds` service and the `monitor` command.
 add_subdirectory(${PROJECT_SOURCE_DIR}/idl ${PROJECT_BINARY_DIR}/idl)
 find_package(yaml-cpp REQUIRED)
 
@@ -12,14 +12,14 @@ target_link_libraries(ganglion_dds_bridge PUBLIC ganglion::runtime ganglion::rob
 set_target_properties(ganglion_dds_bridge PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ganglion_strict_warnings(ganglion_dds_bridge)
 
-# `ganglion monitor`: discovery, echo and live status (linked into the CLI).
+# `ganglion monitor`: discovery, echo and live status (a command of the plugin).
 add_library(ganglion_dds_monitor STATIC monitor.cpp)
 add_library(ganglion::dds_monitor ALIAS ganglion_dds_monitor)
 target_include_directories(ganglion_dds_monitor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ganglion_dds_monitor PUBLIC ganglion_dds_bridge)
 ganglion_strict_warnings(ganglion_dds_monitor)
 
-ganglion_add_plugin(ganglion_dds SOURCES plugin.cpp LIBS ganglion_dds_bridge)
+ganglion_add_plugin(ganglion_dds SOURCES plugin.cpp LIBS ganglion_dds_monitor)
 
 # A second process for the DDS tests and benchmark (not installed).
 add_executable(ganglion-dds-peer peer.cpp)

@@ -74,9 +74,9 @@ PortBase& find_port(Graph& graph, const std::string& endpoint, PortDirection dir
   }
   if (p->direction() != dir) {
     fail_at(where, "'" + endpoint + "' is an " +
-                       (p->direction() == PortDirection::input ? "input" : "output") + "; dds " +
-                       (dir == PortDirection::input ? "subscribe" : "publish") + " needs an " +
-                       (dir == PortDirection::input ? "input" : "output"));
+                       (p->direction() == PortDirection::kInput ? "input" : "output") + "; dds " +
+                       (dir == PortDirection::kInput ? "subscribe" : "publish") + " needs an " +
+                       (dir == PortDirection::kInput ? "input" : "output"));
   }
   return *p;
 }
@@ -219,7 +219,7 @@ class TypedInbound final : public Inbound {
     } else {
       r = decode(msg, value_);
     }
-    if (r != Rejection::none) {
+    if (r != Rejection::kNone) {
       counters.rejected.fetch_add(1, std::memory_order_relaxed);
       counters.by_reason[static_cast<int>(r)].fetch_add(1, std::memory_order_relaxed);
       counters.last_reason.store(static_cast<int>(r), std::memory_order_relaxed);
@@ -264,7 +264,7 @@ void Bridge::attach(Graph& graph) {
   graph_ = &graph;
   auto stamp = [](const Bridge& b, std::int64_t ns) { return b.header_stamp(ns); };
   for (const PublishSpec& p : config_.publish) {
-    const PortBase& port = find_port(graph, p.port, PortDirection::output, p.where);
+    const PortBase& port = find_port(graph, p.port, PortDirection::kOutput, p.where);
     const bool ok = dispatch_type(port.type_name(), [&]<class T>(std::type_identity<T>) {
       outbound_.push_back(std::make_unique<TypedOutbound<T>>(p, config_, graph, +stamp));
     });
@@ -275,7 +275,7 @@ void Bridge::attach(Graph& graph) {
     }
   }
   for (const SubscribeSpec& s : config_.subscribe) {
-    const PortBase& port = find_port(graph, s.port, PortDirection::input, s.where);
+    const PortBase& port = find_port(graph, s.port, PortDirection::kInput, s.where);
     if (!s.type.empty() && s.type != port.type_name()) {
       fail_at(s.where, "subscription '" + s.topic + "' says type " + s.type + ", but port '" +
                            s.port + "' carries " + port.type_name());
@@ -451,7 +451,7 @@ void Bridge::publish_status(std::int64_t now_ns) {
     text.push_back(c->name());
     text.push_back(c->type());
     text.push_back(to_string(c->state()));
-    text.push_back(c->state() == State::error ? c->fault_reason() : "");
+    text.push_back(c->state() == State::kError ? c->fault_reason() : "");
     const std::size_t k = text.size() - 4;
     cs.items.push_back({str(text[k]), str(text[k + 1]), str(text[k + 2]), str(text[k + 3])});
   }
@@ -515,7 +515,7 @@ void Bridge::publish_description() {
   for (const Component* c : graph_->components()) {
     for (const PortBase* p : c->ports()) {
       ports[i].items.push_back({keep(p->name()),
-                                keep(p->direction() == PortDirection::input ? "input" : "output"),
+                                keep(p->direction() == PortDirection::kInput ? "input" : "output"),
                                 keep(p->type_name())});
     }
     ganglion_msgs_msg_dds__ComponentDescription_ d{

@@ -1,3 +1,4 @@
+#include "robotics/math/constants.hpp"
 #include "bridge_config.hpp"
 
 #include <cmath>
@@ -19,7 +20,6 @@ std::string BridgeConfig::topic_name(const std::string& name) const {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A topic or namespace: ROS 2 name tokens separated by '/'.
 void check_name(const StrictMap& m, const std::string& key, const std::string& value,

@@ -24,21 +24,21 @@ const char* supported_types() {
 
 const char* to_string(Rejection r) {
   switch (r) {
-    case Rejection::none:
+    case Rejection::kNone:
       return "accepted";
-    case Rejection::non_finite:
+    case Rejection::kNonFinite:
       return "non-finite value";
-    case Rejection::dimension:
+    case Rejection::kDimension:
       return "wrong number of joints";
-    case Rejection::names:
+    case Rejection::kNames:
       return "joint names differ from the configured ones";
-    case Rejection::position_limit:
+    case Rejection::kPositionLimit:
       return "position outside limits";
-    case Rejection::velocity_limit:
+    case Rejection::kVelocityLimit:
       return "velocity above limit";
-    case Rejection::effort_limit:
+    case Rejection::kEffortLimit:
       return "effort above limit";
-    case Rejection::not_unit:
+    case Rejection::kNotUnit:
       return "quaternion not of unit norm";
   }
   return "?";
@@ -129,46 +129,46 @@ namespace {
 Rejection read_array(const dds_sequence_double& seq, int n, bool required, JointVector& out) {
   if (seq._length == 0 && !required) {
     out.setZero(n);
-    return Rejection::none;
+    return Rejection::kNone;
   }
-  if (seq._length != static_cast<std::uint32_t>(n)) return Rejection::dimension;
+  if (seq._length != static_cast<std::uint32_t>(n)) return Rejection::kDimension;
   for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(seq._buffer[i])) return Rejection::non_finite;
+    if (!std::isfinite(seq._buffer[i])) return Rejection::kNonFinite;
   }
   out = Eigen::Map<const Eigen::VectorXd>(seq._buffer, n);
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 Rejection check_names(const dds_sequence_string& seq, const JointBounds& b) {
-  if (seq._length == 0) return Rejection::none;
-  if (seq._length != static_cast<std::uint32_t>(b.n)) return Rejection::dimension;
-  if (b.names.empty()) return Rejection::none;
+  if (seq._length == 0) return Rejection::kNone;
+  if (seq._length != static_cast<std::uint32_t>(b.n)) return Rejection::kDimension;
+  if (b.names.empty()) return Rejection::kNone;
   for (int i = 0; i < b.n; ++i) {
     const char* got = seq._buffer[i] != nullptr ? seq._buffer[i] : "";
-    if (b.names[static_cast<std::size_t>(i)] != got) return Rejection::names;
+    if (b.names[static_cast<std::size_t>(i)] != got) return Rejection::kNames;
   }
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 Rejection check_limits(const JointVector* q, const JointVector* qdot, const JointVector* effort,
                        const JointBounds& b) {
   if (q && ((q->array() < b.q_min.array()).any() || (q->array() > b.q_max.array()).any())) {
-    return Rejection::position_limit;
+    return Rejection::kPositionLimit;
   }
-  if (qdot && (qdot->array().abs() > b.qdot_max.array()).any()) return Rejection::velocity_limit;
+  if (qdot && (qdot->array().abs() > b.qdot_max.array()).any()) return Rejection::kVelocityLimit;
   if (effort && (effort->array().abs() > b.effort_max.array()).any()) {
-    return Rejection::effort_limit;
+    return Rejection::kEffortLimit;
   }
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 // The first of several checks that fails, or none.
 template <class... R>
 Rejection first(R... r) {
   for (Rejection x : {r...}) {
-    if (x != Rejection::none) return x;
+    if (x != Rejection::kNone) return x;
   }
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 bool finite(const geometry_msgs_msg_dds__Vector3_& v) {
@@ -182,7 +182,7 @@ Rejection decode(const typename MessageOf<T>::type& m, const JointBounds& b, T& 
   const int n = b.n;
   JointVector q, qdot, effort;  // fixed capacity: no allocation
   Rejection r = check_names(m.name, b);
-  if (r != Rejection::none) return r;
+  if (r != Rejection::kNone) return r;
   const bool positions = !std::is_same_v<T, JointEffort>;
   // Dimension before finiteness before limits, each over all arrays, so the
   // reason does not depend on which array happens to be read first.
@@ -190,17 +190,17 @@ Rejection decode(const typename MessageOf<T>::type& m, const JointBounds& b, T& 
     return (s._length == 0 && !required) || s._length == static_cast<std::uint32_t>(n);
   };
   if (!dims(m.position, positions) || !dims(m.velocity, false) || !dims(m.effort, !positions)) {
-    return Rejection::dimension;
+    return Rejection::kDimension;
   }
   r = first(read_array(m.position, n, positions, q), read_array(m.velocity, n, false, qdot),
             read_array(m.effort, n, !positions, effort));
-  if (r != Rejection::none) return r;
+  if (r != Rejection::kNone) return r;
   if constexpr (std::is_same_v<T, JointEffort>) {
     r = check_limits(nullptr, nullptr, &effort, b);
-    if (r == Rejection::none) out.tau = effort;
+    if (r == Rejection::kNone) out.tau = effort;
   } else {
     r = check_limits(&q, &qdot, &effort, b);
-    if (r == Rejection::none) {
+    if (r == Rejection::kNone) {
       out.q = q;
       out.qdot = qdot;
       out.effort = effort;
@@ -222,27 +222,27 @@ Rejection decode(const geometry_msgs_msg_dds__PoseStamped_& m, Pose& out) noexce
   const auto& o = m.pose.orientation;
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(o.x) ||
       !std::isfinite(o.y) || !std::isfinite(o.z) || !std::isfinite(o.w)) {
-    return Rejection::non_finite;
+    return Rejection::kNonFinite;
   }
   const Eigen::Quaterniond quat(o.w, o.x, o.y, o.z);
-  if (std::abs(quat.norm() - 1.0) > 1e-3) return Rejection::not_unit;
+  if (std::abs(quat.norm() - 1.0) > 1e-3) return Rejection::kNotUnit;
   out.position = {p.x, p.y, p.z};
   out.orientation = quat.normalized();
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 Rejection decode(const geometry_msgs_msg_dds__TwistStamped_& m, Twist& out) noexcept {
-  if (!finite(m.twist.linear) || !finite(m.twist.angular)) return Rejection::non_finite;
+  if (!finite(m.twist.linear) || !finite(m.twist.angular)) return Rejection::kNonFinite;
   out.linear = {m.twist.linear.x, m.twist.linear.y, m.twist.linear.z};
   out.angular = {m.twist.angular.x, m.twist.angular.y, m.twist.angular.z};
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 Rejection decode(const geometry_msgs_msg_dds__WrenchStamped_& m, Wrench& out) noexcept {
-  if (!finite(m.wrench.force) || !finite(m.wrench.torque)) return Rejection::non_finite;
+  if (!finite(m.wrench.force) || !finite(m.wrench.torque)) return Rejection::kNonFinite;
   out.force = {m.wrench.force.x, m.wrench.force.y, m.wrench.force.z};
   out.torque = {m.wrench.torque.x, m.wrench.torque.y, m.wrench.torque.z};
-  return Rejection::none;
+  return Rejection::kNone;
 }
 
 }  // namespace ganglion::dds

@@ -125,14 +125,14 @@ class OutboundMessage {
 
 /// Why an inbound message was refused. `none` means accepted.
 enum class Rejection : std::uint8_t {
-  none,
-  non_finite,      ///< a NaN or infinite entry
-  dimension,       ///< wrong number of joints / entries
-  names,           ///< joint names differ from the configured ones
-  position_limit,  ///< a position outside [q_min, q_max]
-  velocity_limit,  ///< |velocity| above qdot_max
-  effort_limit,    ///< |effort| above effort_max
-  not_unit,        ///< quaternion norm not within 1e-3 of 1
+  kNone,
+  kNonFinite,      ///< a NaN or infinite entry
+  kDimension,      ///< wrong number of joints / entries
+  kNames,          ///< joint names differ from the configured ones
+  kPositionLimit,  ///< a position outside [q_min, q_max]
+  kVelocityLimit,  ///< |velocity| above qdot_max
+  kEffortLimit,    ///< |effort| above effort_max
+  kNotUnit,        ///< quaternion norm not within 1e-3 of 1
 };
 inline constexpr int kRejectionKinds = 8;
 
@@ -155,7 +155,7 @@ struct JointBounds {
 ///   empty (zero) or n entries; JointEffort needs n efforts, other arrays empty or n;
 /// - every entry finite, positions within [q_min, q_max], |velocity| <= qdot_max,
 ///   |effort| <= effort_max.
-/// `out` is written only when the result is Rejection::none. Never allocates.
+/// `out` is written only when the result is Rejection::kNone. Never allocates.
 template <class T>
 Rejection decode(const typename MessageOf<T>::type& msg, const JointBounds& bounds,
                  T& out) noexcept;

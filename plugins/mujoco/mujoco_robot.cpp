@@ -74,26 +74,36 @@ const char* warning_text(int w) {
 
 std::vector<ParamSpec> MujocoRobot::param_specs() {
   return {
-      {"model", ParamType::path, std::nullopt, -INFINITY, INFINITY, "",
-       "MJCF (.xml) or URDF file MuJoCo loads"},
-      {"joints", ParamType::string_vector, std::vector<std::string>{}, -INFINITY, INFINITY, "",
-       "MuJoCo joint names in graph order; empty: every hinge and slide joint, model order"},
-      {"timestep", ParamType::real, 0.0, 0.0, 1.0, "s",
-       "MuJoCo timestep; 0: the model's own <option timestep>"},
-      {"substeps", ParamType::integer, std::int64_t{1}, 1, 1e6, "",
-       "mj_step calls per tick; the group period must be timestep * substeps"},
-      {"gravity", ParamType::real_vector, std::vector<double>{}, -1e3, 1e3, "m/s^2",
-       "gravity (3, world frame); empty: the model's own"},
-      {"initial_keyframe", ParamType::string, std::string{}, -INFINITY, INFINITY, "",
-       "keyframe to start from; empty: the model's qpos0 at rest"},
-      {"initial_position", ParamType::real_vector, std::vector<double>{}, -1e6, 1e6, "rad or m",
-       "initial q of the mapped joints (n, graph order), applied after the keyframe; empty: none"},
-      {"initial_velocity", ParamType::real_vector, std::vector<double>{}, -1e6, 1e6, "rad/s or m/s",
-       "initial qdot of the mapped joints (n, graph order); empty: none"},
-      {"wrench_site", ParamType::string, std::string{}, -INFINITY, INFINITY, "",
-       "site carrying a <force> and a <torque> sensor, published on `wrench`; empty: none"},
-      {"contact_body", ParamType::string, std::string{}, -INFINITY, INFINITY, "",
-       "body whose geoms' total contact wrench is published on `contact`; empty: none"},
+      param::path("model").doc("MJCF (.xml) or URDF file MuJoCo loads"),
+      param::string_vector("joints", std::vector<std::string>{})
+          .doc(
+              "MuJoCo joint names in graph order; empty: every hinge and slide joint, model order"),
+      param::real("timestep", 0.0)
+          .range(0.0, 1.0)
+          .unit("s")
+          .doc("MuJoCo timestep; 0: the model's own <option timestep>"),
+      param::integer("substeps", 1)
+          .range(1, 1e6)
+          .doc("mj_step calls per tick; the group period must be timestep * substeps"),
+      param::real_vector("gravity", {})
+          .range(-1e3, 1e3)
+          .unit("m/s^2")
+          .doc("gravity (3, world frame); empty: the model's own"),
+      param::string("initial_keyframe", std::string{})
+          .doc("keyframe to start from; empty: the model's qpos0 at rest"),
+      param::real_vector("initial_position", {})
+          .range(-1e6, 1e6)
+          .unit("rad or m")
+          .doc("initial q of the mapped joints (n, graph order), applied after the keyframe; "
+               "empty: none"),
+      param::real_vector("initial_velocity", {})
+          .range(-1e6, 1e6)
+          .unit("rad/s or m/s")
+          .doc("initial qdot of the mapped joints (n, graph order); empty: none"),
+      param::string("wrench_site", std::string{})
+          .doc("site carrying a <force> and a <torque> sensor, published on `wrench`; empty: none"),
+      param::string("contact_body", std::string{})
+          .doc("body whose geoms' total contact wrench is published on `contact`; empty: none"),
   };
 }
 
@@ -309,7 +319,7 @@ UpdateStatus MujocoRobot::update(const Tick& tick) noexcept {
                   "tick period %" PRId64 " ns differs from timestep * substeps = %" PRId64 " ns",
                   tick.period_ns, tick_ns_);
     fault(reason_);
-    return UpdateStatus::fault;
+    return UpdateStatus::kFault;
   }
   const int n = joint_count();
   for (int i = 0; i < n; ++i) {
@@ -319,7 +329,7 @@ UpdateStatus MujocoRobot::update(const Tick& tick) noexcept {
   state.write(now_);
   if (force_adr_ >= 0) write_wrench();
   if (contact_body_ >= 0) write_contact();
-  return UpdateStatus::ok;
+  return UpdateStatus::kOk;
 }
 
 void MujocoRobot::write_wrench() noexcept {

@@ -7,5 +7,7 @@ project(my_controllers VERSION 0.1.0 LANGUAGES CXX)
 
 find_package(ganglion REQUIRED)
 
-# Builds build/libmy_controllers.so exporting the ganglion_plugin entry point.
+# Builds libmy_controllers.so in the build directory, exporting only the
+# ganglion_plugin entry point, linked against ganglion::runtime and
+# ganglion::robotics (the robot model, kinematics and dynamics).
 ganglion_add_plugin(my_controllers SOURCES my_controller.cpp)

@@ -1,9 +1,29 @@
 // A controller written outside the ganglion tree: a joint-space virtual
-// spring-damper that holds a posture,
-//     tau = k (q0 - q) - d qdot,
-// with one stiffness k (N*m/rad or N/m) and one damping d for every joint.
+// spring-damper that holds a posture q0, with gravity compensation (PD plus
+// gravity, Takegaki and Arimoto 1981; Siciliano et al. 2009, sec. 8.5.2),
+//     tau = k (q0 - q) - d qdot + g(q),
+// with one stiffness k and one damping d for every joint, and g(q) the
+// gravity efforts of the robot model. g cancels the arm's weight, so for any
+// k > 0 and d > 0 the arm comes to rest at q0 exactly, with no offset left by
+// gravity (with a model that matches the robot).
+//
+// How a component gets the robot model (README.md, "The robot model"):
+//   - a path parameter, param::path("model"), names the file; the graph
+//     builder resolves a relative path against the folder of the config;
+//   - on_configure() loads it with load_model_file() (URDF or DH .yaml) and
+//     sizes this component's own Data workspace from it: both allocate, so
+//     both happen here, once;
+//   - update() calls the algorithms (gravity(), rnea(), ...) with the Model
+//     and that Data: they write into the Data and never allocate.
+#include <exception>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "robotics/dynamics/rnea.hpp"
+#include "robotics/model/data.hpp"
+#include "robotics/model/model.hpp"
+#include "robotics/model/model_file.hpp"
 #include "robotics/types/joint_command.hpp"
 #include "robotics/types/joint_state.hpp"
 #include "runtime/errors.hpp"
@@ -11,56 +31,86 @@
 
 namespace my {
 
+/// Holds a posture: tau = k (q0 - q) - d qdot + g(q). Its ports follow the
+/// model's joint order; a state of another size, or not finite, is a fault.
 class SpringDamper final : public ganglion::Component {
  public:
-  static constexpr const char* kType = "my.spring_damper";
-  static constexpr const char* kDoc = "holds a posture: tau = k (q0 - q) - d qdot";
+  static constexpr const char* kType = "controllers.my_spring_damper";
+  static constexpr const char* kDoc = "holds a posture: tau = k (q0 - q) - d qdot + g(q)";
   static std::vector<ganglion::ParamSpec> param_specs() {
-    using ganglion::ParamType;
+    namespace param = ganglion::param;
     return {
-        {"stiffness", ParamType::real, 50.0, 0.0, 1e6, "N*m/rad", "k, the same for every joint"},
-        {"damping", ParamType::real, 5.0, 0.0, 1e6, "N*m*s/rad", "d, the same for every joint"},
-        {"posture", ParamType::real_vector, std::nullopt, -1e3, 1e3, "rad", "q0, one per joint"},
+        param::path("model").doc("robot model (.urdf or DH .yaml), in the ports' joint order"),
+        param::real("stiffness", 50.0)
+            .range(0.0, 1e6)
+            .unit("N*m/rad or N/m")
+            .doc("k, the same for every joint"),
+        param::real("damping", 5.0)
+            .range(0.0, 1e6)
+            .unit("N*m*s/rad or N*s/m")
+            .doc("d, the same for every joint"),
+        param::real_vector("posture")
+            .range(-1e3, 1e3)
+            .unit("rad or m")
+            .doc("q0, one entry per model joint"),
     };
   }
 
   ganglion::Input<ganglion::JointState> state{this, "state", "measured joint state (n)"};
-  ganglion::Output<ganglion::JointEffort> effort{this, "effort", "joint efforts (n)"};
+  ganglion::Output<ganglion::JointEffort> effort{this, "effort", "joint efforts (n), N*m or N"};
 
  protected:
-  // Configuration time: read and check parameters; may allocate and throw.
+  // Configuration time: load the model, size the workspace, read and check
+  // the parameters. May allocate; throws ConfigError naming what is wrong.
   void on_configure(const ganglion::Params& params) override {
+    const std::string& file = params.path("model");
+    try {
+      model_ = ganglion::load_model_file(file);
+    } catch (const std::exception& e) {
+      throw ganglion::ConfigError("parameter 'model': cannot load the robot model '" + file +
+                                  "': " + e.what());
+    }
+    data_.emplace(model_);
+    const int n = model_.nq();
     k_ = params.real("stiffness");
     d_ = params.real("damping");
-    const auto q0 = params.reals("posture");
-    if (q0.empty() || q0.size() > static_cast<std::size_t>(ganglion::kMaxJoints)) {
-      throw ganglion::ConfigError("parameter 'posture' must have 1.." +
-                                  std::to_string(ganglion::kMaxJoints) + " entries");
-    }
-    q0_ = Eigen::Map<const Eigen::VectorXd>(q0.data(), static_cast<Eigen::Index>(q0.size()));
+    const std::vector<double> q0 = params.reals("posture", static_cast<std::size_t>(n));
+    q0_ = Eigen::Map<const Eigen::VectorXd>(q0.data(), n);
   }
 
-  // Real time: no allocation, no locks, no I/O, no exceptions.
+  // Real time: no allocation, no locks, no I/O, no exceptions. A problem is
+  // reported with fault(), which puts this component in its error state;
+  // the actuator guard downstream then holds the robot.
   ganglion::UpdateStatus update(const ganglion::Tick&) noexcept override {
-    if (!state.has_value()) return ganglion::UpdateStatus::ok;
+    if (!state.has_value()) return ganglion::UpdateStatus::kOk;  // nothing measured yet
     const ganglion::JointState& s = state.value();
-    if (s.size() != q0_.size()) {
-      fault("state size differs from the posture's");
-      return ganglion::UpdateStatus::fault;
+    if (s.size() != model_.nq() || s.qdot.size() != model_.nq()) {
+      fault("state has the wrong number of joints for the model");
+      return ganglion::UpdateStatus::kFault;
     }
-    effort.value().tau = k_ * (q0_ - s.q) - d_ * s.qdot;
+    if (!s.q.allFinite() || !s.qdot.allFinite()) {
+      fault("state is not finite");
+      return ganglion::UpdateStatus::kFault;
+    }
+    // gravity() runs RNEA at zero velocity and acceleration into data_ and
+    // returns a reference to data_->tau: g(q) (n), N*m or N.
+    effort.value().tau = k_ * (q0_ - s.q) - d_ * s.qdot + ganglion::gravity(model_, *data_, s.q);
     effort.commit();
-    return ganglion::UpdateStatus::ok;
+    return ganglion::UpdateStatus::kOk;
   }
 
  private:
-  double k_ = 0, d_ = 0;
-  ganglion::JointVector q0_;  // posture (n), rad
+  ganglion::Model model_;               // the robot, loaded at configure; immutable after
+  std::optional<ganglion::Data> data_;  // workspace sized from model_ at configure
+  double k_ = 0;                        // stiffness, N*m/rad or N/m
+  double d_ = 0;                        // damping, N*m*s/rad or N*s/m
+  ganglion::JointVector q0_;            // posture (n), rad or m
 };
 
 ganglion::PluginDescriptor describe() {
+  // GANGLION_PLUGIN_VERSION is the project version in CMakeLists.txt.
   return {"my_controllers",
-          "0.1.0",
+          GANGLION_PLUGIN_VERSION,
           ganglion::kRuntimeAbiVersion,
           {ganglion::component_type<SpringDamper>()}};
 }

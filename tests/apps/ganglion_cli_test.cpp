@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "cli.hpp"
+#include "runtime/component_type.hpp"
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/graph_builder.hpp"
 #include "runtime/graph_loader.hpp"
@@ -101,6 +103,48 @@ TEST_CASE("list prints ports and parameters of every type") {
         std::string::npos);
   CHECK(std_plugins.out.find("  param step_time: real = 0 in [0, 1e+09] s — time of the step") !=
         std::string::npos);
+}
+
+namespace {
+
+/// A component type that only declares parameters: `list`'s formatting of them.
+class ParamsOnly final : public Component {
+ public:
+  static constexpr const char* kType = "test.params_only";
+  static constexpr const char* kDoc = "parameters of every type";
+  static std::vector<ParamSpec> param_specs() {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {
+        // A path (or string, bool) has no range, whatever its min and max say.
+        param::path("model").range(0, 0).doc("a file"),
+        param::string("mode", "a").range(0, 1).doc("a word"),
+        param::real("gain", 1.0).range(0, 10).unit("N/m").doc("bounded"),
+        param::real("mass", 1.0).min(0.5).unit("kg").doc("bounded below"),
+        param::real_vector("offset").range(-inf, 3).doc("bounded above"),
+        param::integer("count", 2).doc("unbounded"),
+    };
+  }
+
+ protected:
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
+};
+
+}  // namespace
+
+TEST_CASE("list prints a range for numbers only, with infinite ends as one-sided bounds") {
+  PluginRegistry registry;
+  registry.add(component_type<ParamsOnly>());
+  std::ostringstream out;
+  cli::print_types(registry, out);
+  const std::string s = out.str();
+  CAPTURE(s);
+  CHECK(s.find("  param model: path (required) — a file\n") != std::string::npos);
+  CHECK(s.find("  param mode: string = 'a' — a word\n") != std::string::npos);
+  CHECK(s.find("  param gain: real = 1 in [0, 10] N/m — bounded\n") != std::string::npos);
+  CHECK(s.find("  param mass: real = 1 >= 0.5 kg — bounded below\n") != std::string::npos);
+  CHECK(s.find("  param offset: real[] (required) <= 3 — bounded above\n") != std::string::npos);
+  CHECK(s.find("  param count: int = 2 — unbounded\n") != std::string::npos);
+  CHECK(s.find("inf") == std::string::npos);
 }
 
 TEST_CASE("graph prints DOT with composites as clusters and threads as colours") {
@@ -239,6 +283,40 @@ TEST_CASE("plot draws joint, error, effort and task figures of a recording as PN
   const Result e = ganglion_cli({"plot", bad.string()});
   CHECK(e.code == 1);
   CHECK(e.err.find("is not a recording") != std::string::npos);
+}
+
+TEST_CASE("plot draws a --record CSV of one port, named after its file") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_plot_record_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto state = dir / "plant.csv", effort = dir / "pd.csv";
+  const Result run = ganglion_cli(
+      {"run", GANGLION_CONFIG_DIR "/mass_spring.yaml", "--deterministic", "--duration", "1",
+       "--record", "plant.state=" + state.string(), "--record", "pd.effort=" + effort.string()});
+  REQUIRE_MESSAGE(run.code == 0, run.err);
+  // --record's layout: bare field names, no port prefix, no per-port seq.
+  REQUIRE(read(state.string()).rfind("t,seq,q[0],qdot[0],effort[0]\n", 0) == 0);
+  REQUIRE(read(effort.string()).rfind("t,seq,tau[0]\n", 0) == 0);
+
+  const Result ps = ganglion_cli({"plot", state.string()});
+  REQUIRE_MESSAGE(ps.code == 0, ps.err);
+  for (const char* name : {"joints.png", "velocities.png"}) {
+    CAPTURE(name);
+    const std::string png = read((dir / "plant_plots" / name).string());
+    REQUIRE(png.size() > 1000);
+    CHECK(png.substr(1, 3) == "PNG");
+  }
+  CHECK(!std::filesystem::exists(dir / "plant_plots" / "efforts.png"));
+  // q[0] is column 3 and qdot[0] column 4 (gnuplot counts from 1), titled with the file's name.
+  const std::string gp = read((dir / "plant_plots" / "plot.gp").string());
+  CHECK(gp.find("using 1:3 with lines lw 1.5 title 'plant'") != std::string::npos);
+  CHECK(gp.find("using 1:4 with lines lw 1.5 title 'plant'") != std::string::npos);
+
+  const Result pe = ganglion_cli({"plot", effort.string()});
+  REQUIRE_MESSAGE(pe.code == 0, pe.err);
+  CHECK(read((dir / "pd_plots" / "efforts.png").string()).substr(1, 3) == "PNG");
+  CHECK(read((dir / "pd_plots" / "plot.gp").string())
+            .find("using 1:3 with lines lw 1.5 title 'pd'") != std::string::npos);
 }
 
 TEST_CASE("a long deterministic run shows progress on a terminal only") {

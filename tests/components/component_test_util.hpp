@@ -58,7 +58,7 @@ class Source final : public Component {
  protected:
   UpdateStatus update(const Tick& tick) noexcept override {
     if (fill && fill(tick, out.value())) out.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -81,7 +81,7 @@ class Sink final : public Component {
       seen.push_back(in.value());
       time.push_back(tick.time());
     }
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 

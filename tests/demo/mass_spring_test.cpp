@@ -1,4 +1,4 @@
-// The seed 000 demo graph: settling time against the closed form, no
+// The mass-spring-damper demo graph: settling time against the closed form, no
 // allocation in active ticks, bit-identical repeats.
 #include <doctest/doctest.h>
 

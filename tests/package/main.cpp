@@ -19,7 +19,7 @@ class Source final : public ganglion::Component {
     s.set_zero(7);
     s.q.setConstant(tick.time());
     out.commit();
-    return ganglion::UpdateStatus::ok;
+    return ganglion::UpdateStatus::kOk;
   }
 };
 class Sink final : public ganglion::Component {
@@ -30,7 +30,7 @@ class Sink final : public ganglion::Component {
  protected:
   ganglion::UpdateStatus update(const ganglion::Tick&) noexcept override {
     last = in.value().q[6];
-    return ganglion::UpdateStatus::ok;
+    return ganglion::UpdateStatus::kOk;
   }
 };
 }  // namespace

@@ -1,6 +1,7 @@
 # Suites of the bridge plugins, one folder per plugin.
-foreach(bridge mujoco dds)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bridge}/CMakeLists.txt)
-    add_subdirectory(${bridge})
-  endif()
-endforeach()
+if(GANGLION_WITH_MUJOCO)
+  add_subdirectory(mujoco)
+endif()
+if(GANGLION_WITH_DDS)
+  add_subdirectory(dds)
+endif()

@@ -25,31 +25,31 @@ struct Pair {
 }  // namespace
 
 TEST_CASE("direct channel: never, fresh, stale") {
-  Pair p(ChannelKind::direct);
+  Pair p(ChannelKind::kDirect);
   p.reader.in.pull();
-  CHECK(p.reader.in.freshness() == Freshness::never);
+  CHECK(p.reader.in.freshness() == Freshness::kNever);
   CHECK_FALSE(p.reader.in.has_value());
   p.write(5.0, 10);
   p.reader.in.pull();
-  CHECK(p.reader.in.freshness() == Freshness::fresh);
+  CHECK(p.reader.in.freshness() == Freshness::kFresh);
   CHECK(p.reader.in.value() == 5.0);
   CHECK(p.reader.in.sample().stamp_ns == 10);
   p.reader.in.pull();
-  CHECK(p.reader.in.freshness() == Freshness::stale);
+  CHECK(p.reader.in.freshness() == Freshness::kStale);
   CHECK(p.reader.in.value() == 5.0);
 }
 
 TEST_CASE("a flush without a new write pushes nothing") {
-  Pair p(ChannelKind::direct);
+  Pair p(ChannelKind::kDirect);
   p.write(1.0, 1);
   p.reader.in.pull();
   p.writer.out.flush();
   p.reader.in.pull();
-  CHECK(p.reader.in.freshness() == Freshness::stale);
+  CHECK(p.reader.in.freshness() == Freshness::kStale);
 }
 
 TEST_CASE("latest channel delivers only the newest") {
-  Pair p(ChannelKind::latest);
+  Pair p(ChannelKind::kLatest);
   p.write(1.0, 1);
   p.write(2.0, 2);
   p.write(3.0, 3);
@@ -60,7 +60,7 @@ TEST_CASE("latest channel delivers only the newest") {
 }
 
 TEST_CASE("queue channel delivers everything up to capacity, counts the rest") {
-  Pair p(ChannelKind::queue, 4);
+  Pair p(ChannelKind::kQueue, 4);
   for (int i = 1; i <= 6; ++i) p.write(i, i);
   CHECK(p.channel->dropped() == 2);
   p.reader.in.pull();  // a tick delivers the oldest sample
@@ -76,7 +76,7 @@ TEST_CASE("queue channel delivers everything up to capacity, counts the rest") {
 }
 
 TEST_CASE("pop on a latest connection returns each new sample once") {
-  Pair p(ChannelKind::direct);
+  Pair p(ChannelKind::kDirect);
   p.write(1.0, 1);
   p.reader.in.pull();
   CHECK(p.reader.in.pop());
@@ -84,17 +84,17 @@ TEST_CASE("pop on a latest connection returns each new sample once") {
 }
 
 TEST_CASE("delay channel shows a sample only after the writer's tick ends") {
-  Pair p(ChannelKind::delay);
+  Pair p(ChannelKind::kDelay);
   p.write(1.0, 1);
   p.reader.in.pull();
-  CHECK(p.reader.in.freshness() == Freshness::never);
+  CHECK(p.reader.in.freshness() == Freshness::kNever);
   p.channel->end_tick();
   p.reader.in.pull();
   CHECK(p.reader.in.value() == 1.0);
   p.write(2.0, 2);
   p.reader.in.pull();
   CHECK(p.reader.in.value() == 1.0);
-  CHECK(p.reader.in.freshness() == Freshness::stale);
+  CHECK(p.reader.in.freshness() == Freshness::kStale);
   p.channel->end_tick();
   p.reader.in.pull();
   CHECK(p.reader.in.value() == 2.0);

@@ -25,7 +25,7 @@ class Hooks final : public Component {
   void on_activate() override { calls += "a"; }
   void on_deactivate() override { calls += "d"; }
   void on_cleanup() override { calls += "u"; }
-  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
 };
 
 }  // namespace
@@ -33,15 +33,15 @@ class Hooks final : public Component {
 TEST_CASE("lifecycle: the normal path calls each hook once") {
   Hooks h;
   h.set_identity("arm", "test.hooks");
-  CHECK(h.state() == State::unconfigured);
+  CHECK(h.state() == State::kUnconfigured);
   h.configure(Params());
-  CHECK(h.state() == State::inactive);
+  CHECK(h.state() == State::kInactive);
   h.activate();
-  CHECK(h.state() == State::active);
+  CHECK(h.state() == State::kActive);
   h.deactivate();
-  CHECK(h.state() == State::inactive);
+  CHECK(h.state() == State::kInactive);
   h.cleanup();
-  CHECK(h.state() == State::unconfigured);
+  CHECK(h.state() == State::kUnconfigured);
   CHECK(h.calls == "cadu");
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("lifecycle: illegal transitions are refused with a message") {
   h.activate();
   CHECK_THROWS_AS(h.activate(), LifecycleError);
   CHECK_THROWS_AS(h.cleanup(), LifecycleError);
-  CHECK(h.state() == State::active);
+  CHECK(h.state() == State::kActive);
   CHECK(h.calls == "ca");  // refused transitions call no hook
 }
 
@@ -73,10 +73,10 @@ TEST_CASE("lifecycle: a failing configure leaves the component unconfigured") {
   h.throw_on_configure = true;
   CHECK_THROWS_WITH_AS(h.configure(Params()),
                        "component 'arm' (test.hooks): configure failed: bad wiring", ConfigError);
-  CHECK(h.state() == State::unconfigured);
+  CHECK(h.state() == State::kUnconfigured);
   h.throw_on_configure = false;
   h.configure(Params());
-  CHECK(h.state() == State::inactive);
+  CHECK(h.state() == State::kInactive);
 }
 
 TEST_CASE("lifecycle: error is reachable from any state and left by reset") {
@@ -86,11 +86,11 @@ TEST_CASE("lifecycle: error is reachable from any state and left by reset") {
     if (from >= 1) h.configure(Params());
     if (from >= 2) h.activate();
     h.fault("encoder lost");
-    CHECK(h.state() == State::error);
+    CHECK(h.state() == State::kError);
     CHECK(std::string(h.fault_reason()) == "encoder lost");
     CHECK_THROWS_AS(h.activate(), LifecycleError);
     h.reset();
-    CHECK(h.state() == State::unconfigured);
+    CHECK(h.state() == State::kUnconfigured);
     CHECK(std::string(h.fault_reason()).empty());
   }
 }
@@ -100,9 +100,9 @@ TEST_CASE("step() reports a fault from update and the component is in error") {
   f.set_identity("f", "test.faulty");
   f.configure(Params());
   f.activate();
-  CHECK(f.step(Tick{0, 1000, 0}) == UpdateStatus::ok);
-  CHECK(f.step(Tick{3000, 1000, 3}) == UpdateStatus::fault);
-  CHECK(f.state() == State::error);
+  CHECK(f.step(Tick{0, 1000, 0}) == UpdateStatus::kOk);
+  CHECK(f.step(Tick{3000, 1000, 3}) == UpdateStatus::kFault);
+  CHECK(f.state() == State::kError);
   CHECK(std::string(f.fault_reason()) == "injected fault");
 }
 
@@ -110,7 +110,7 @@ TEST_CASE("ports register in declaration order with their type names") {
   test::Gain g;
   REQUIRE(g.ports().size() == 2);
   CHECK(g.ports()[0]->name() == "in");
-  CHECK(g.ports()[0]->direction() == PortDirection::input);
+  CHECK(g.ports()[0]->direction() == PortDirection::kInput);
   CHECK(std::string(g.ports()[1]->type_name()) == "double");
   CHECK(g.find_port("out") == g.ports()[1]);
   CHECK(g.find_port("nope") == nullptr);

@@ -42,7 +42,7 @@ TEST_CASE("groups released together run in declaration order; rates are honoured
   CHECK(rec.seen[0] == 4.0);
   CHECK(rec.seen[9] == 4.0);
   CHECK(rec.seen[10] == 8.0);
-  CHECK(src.state() == State::inactive);
+  CHECK(src.state() == State::kInactive);
 }
 
 TEST_CASE("a plant publishes its state first and integrates this tick's input last") {
@@ -80,8 +80,8 @@ TEST_CASE("a fault stops the run at the end of the tick; stop() deactivates the 
   CHECK(status.ticks == 4);
   CHECK(rec.seen.size() == 4);  // the faulting tick still finished
   exec.stop();
-  CHECK(rec.state() == State::inactive);
-  CHECK(g.find("faulty")->state() == State::error);
+  CHECK(rec.state() == State::kInactive);
+  CHECK(g.find("faulty")->state() == State::kError);
 }
 
 TEST_CASE("run_for() continues where it left off") {

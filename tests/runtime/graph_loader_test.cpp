@@ -128,7 +128,7 @@ TEST_CASE("composites flatten into scoped names, nested two deep") {
                      "chain.g1.out -> chain.g2.in", "nested.inner.g1.out -> nested.inner.g2.in",
                      "nested.inner.g2.out -> nested.after.in", "src.out -> chain.g1.in",
                      "chain.g2.out -> nested.inner.g1.in", "nested.after.out -> sink.in"});
-  CHECK(spec.connections[4].options.policy == ConnectionPolicy::queue);
+  CHECK(spec.connections[4].options.policy == ConnectionPolicy::kQueue);
   CHECK(spec.connections[4].options.capacity == 16);
   // `set:` on the include overrides the file's value; the other copy keeps it.
   CHECK(spec.components[2].params.at("gain").scalar == "-1.5");

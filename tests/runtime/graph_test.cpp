@@ -39,7 +39,7 @@ class BoolSink final : public Component {
   Input<bool> flag{this, "flag", "a flag"};
 
  protected:
-  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
 };
 
 }  // namespace
@@ -108,11 +108,11 @@ TEST_CASE("delay across groups and empty queues are refused") {
   Fixture f;
   f.add<Counter>("a", "fast");
   f.add<Recorder>("rec", "slow");
-  CHECK_THROWS_WITH_AS(f.g.connect("a.out", "rec.in", {ConnectionPolicy::delay}),
+  CHECK_THROWS_WITH_AS(f.g.connect("a.out", "rec.in", {ConnectionPolicy::kDelay}),
                        "connection 'a.out -> rec.in': delay connects components of one group; "
                        "'fast' and 'slow' differ (across groups use latest or queue)",
                        GraphError);
-  CHECK_THROWS_WITH_AS(f.g.connect("a.out", "rec.in", {ConnectionPolicy::queue, 0}),
+  CHECK_THROWS_WITH_AS(f.g.connect("a.out", "rec.in", {ConnectionPolicy::kQueue, 0}),
                        "connection 'a.out -> rec.in': queue capacity must be >= 1, found 0",
                        GraphError);
 }
@@ -160,7 +160,7 @@ TEST_CASE("a delay connection breaks the cycle") {
   f.add<Gain>("a");
   f.add<Gain>("b");
   f.g.connect("a.out", "b.in");
-  f.g.connect("b.out", "a.in", {ConnectionPolicy::delay});
+  f.g.connect("b.out", "a.in", {ConnectionPolicy::kDelay});
   f.g.finalize();
   CHECK(order_of(f.g, 0) == std::vector<std::string>{"a", "b"});
 }
@@ -191,8 +191,8 @@ TEST_CASE("order is topological, ties broken by insertion order, per group") {
   f.g.finalize();
   CHECK(order_of(f.g, 0) == std::vector<std::string>{"src", "b", "d", "c", "e"});
   CHECK(order_of(f.g, 1) == std::vector<std::string>{"slow_rec"});
-  CHECK(f.g.connections()[4].kind == ChannelKind::latest);
-  CHECK(f.g.connections()[0].kind == ChannelKind::direct);
+  CHECK(f.g.connections()[4].kind == ChannelKind::kLatest);
+  CHECK(f.g.connections()[0].kind == ChannelKind::kDirect);
 }
 
 TEST_CASE("period is integer nanoseconds") {

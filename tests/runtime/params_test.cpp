@@ -10,11 +10,11 @@ using namespace ganglion;
 namespace {
 std::vector<ParamSpec> specs() {
   return {
-      {"kp", ParamType::real_vector, std::nullopt, 0.0, 1e4, "N*m/rad", "gains"},
-      {"rate", ParamType::real, 100.0, 1.0, 1e4, "Hz", "rate"},
-      {"taps", ParamType::integer, std::int64_t{4}, 1, 64, "", "filter taps"},
-      {"name", ParamType::string, std::string("x"), -1e300, 1e300, "", "label"},
-      {"enabled", ParamType::boolean, true, -1e300, 1e300, "", "on"},
+      {"kp", ParamType::kRealVector, std::nullopt, 0.0, 1e4, "N*m/rad", "gains"},
+      {"rate", ParamType::kReal, 100.0, 1.0, 1e4, "Hz", "rate"},
+      {"taps", ParamType::kInteger, std::int64_t{4}, 1, 64, "", "filter taps"},
+      {"name", ParamType::kString, std::string("x"), -1e300, 1e300, "", "label"},
+      {"enabled", ParamType::kBoolean, true, -1e300, 1e300, "", "on"},
   };
 }
 const std::string kOwner = "component 'arm' (controllers.pd)";

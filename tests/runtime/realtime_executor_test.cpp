@@ -36,7 +36,7 @@ class Sleeper final : public Component {
       ++sleeps;
     }
     out.write(static_cast<double>(tick.index));
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -48,7 +48,7 @@ class Tracer final : public Component {
 
  protected:
   void on_deactivate() override { log->push_back(name()); }
-  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
 };
 
 /// A payload whose fields must agree, written at the fast rate.
@@ -68,7 +68,7 @@ class StampedWriter final : public Component {
     ++s.seq;
     for (double& c : s.copies) c = static_cast<double>(s.seq);
     out.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -89,7 +89,7 @@ class StampedChecker final : public Component {
       if (expect_every && s.seq != last + 1) ++gaps;
       last = s.seq;
     }
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -119,12 +119,12 @@ TEST_CASE("start, run, stop, restart; components deactivated in reverse order") 
     log.clear();
     exec.start();
     CHECK(exec.running());
-    CHECK(a.state() == State::active);
+    CHECK(a.state() == State::kActive);
     std::this_thread::sleep_for(60ms);
     exec.stop();
     CHECK_FALSE(exec.running());
-    CHECK(a.state() == State::inactive);
-    CHECK(b.state() == State::inactive);
+    CHECK(a.state() == State::kInactive);
+    CHECK(b.state() == State::kInactive);
     CHECK(log == std::vector<std::string>{"b", "a"});  // reverse of activation
     CHECK(exec.statistics()[0]->ticks.load() >= 10);
     CHECK(exec.statistics()[1]->ticks.load() >= 1);
@@ -158,7 +158,7 @@ TEST_CASE("a signal handler's request_stop ends the run; stop() deactivates ever
   CHECK(exec.stop_requested());
   exec.stop();
   std::signal(SIGUSR1, old);
-  CHECK(t.state() == State::inactive);
+  CHECK(t.state() == State::kInactive);
   CHECK(log == std::vector<std::string>{"t"});
 }
 
@@ -169,7 +169,7 @@ TEST_CASE("overruns are detected and the skip policy keeps the phase") {
   s.sleep = 3500us;  // 3.5 periods
   s.every = 10;
   g.finalize();
-  RealtimeExecutor exec(g, {.overrun = OverrunPolicy::skip, .lock_memory = false});
+  RealtimeExecutor exec(g, {.overrun = OverrunPolicy::kSkip, .lock_memory = false});
   exec.start();
   std::this_thread::sleep_for(100ms);
   exec.stop();
@@ -190,7 +190,7 @@ TEST_CASE("catch_up runs missed releases back to back, bounded") {
   s.every = 50;
   g.finalize();
   RealtimeExecutor exec(
-      g, {.overrun = OverrunPolicy::catch_up, .max_catch_up = 1000, .lock_memory = false});
+      g, {.overrun = OverrunPolicy::kCatchUp, .max_catch_up = 1000, .lock_memory = false});
   exec.start();
   std::this_thread::sleep_for(120ms);
   exec.stop();
@@ -205,13 +205,13 @@ TEST_CASE("the stop policy ends the run after N consecutive overruns, with a rea
   auto& s = add<Sleeper>(g, "sleeper", "fast");
   s.sleep = 2500us;
   g.finalize();
-  RealtimeExecutor exec(g, {.overrun = OverrunPolicy::stop, .stop_after = 3, .lock_memory = false});
+  RealtimeExecutor exec(g, {.overrun = OverrunPolicy::kStop, .stop_after = 3, .lock_memory = false});
   exec.start();
   for (int i = 0; i < 1000 && !exec.stop_requested(); ++i) std::this_thread::sleep_for(5ms);
   CHECK(exec.stop_requested());
   exec.stop();
   CHECK(exec.stop_reason() == "thread 'fast' overran 3 consecutive periods (policy stop after 3)");
-  CHECK(g.find("sleeper")->state() == State::inactive);
+  CHECK(g.find("sleeper")->state() == State::kInactive);
 }
 
 TEST_CASE("a component fault stops the run and names the component") {
@@ -235,7 +235,7 @@ TEST_CASE("across groups: latest never tears or goes back; queue loses nothing b
   auto& queued = add<StampedChecker>(g, "queued", "slow");
   queued.expect_every = true;
   g.connect("writer.out", "latest.in");
-  g.connect("writer.out", "queued.in", {ConnectionPolicy::queue, 4096});  // 2 s of samples
+  g.connect("writer.out", "queued.in", {ConnectionPolicy::kQueue, 4096});  // 2 s of samples
   g.finalize();
   RealtimeExecutor exec(g, {.lock_memory = false});
   exec.start();

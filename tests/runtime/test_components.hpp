@@ -31,7 +31,7 @@ class Counter final : public Component {
   UpdateStatus update(const Tick&) noexcept override {
     out.write(next);
     next += 1.0;
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -47,7 +47,7 @@ class Gain final : public Component {
   UpdateStatus update(const Tick&) noexcept override {
     if (trace != nullptr) trace->push_back(name());  // test-only; not an RT component
     out.write(gain * in.value());
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -69,7 +69,7 @@ class Recorder final : public Component {
       seen.push_back(in.value());
       freshness.push_back(in.freshness());
     }
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -83,7 +83,7 @@ class Integrator final : public Component {
  protected:
   UpdateStatus update(const Tick&) noexcept override {
     out.write(x);
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
   void advance(const Tick& tick) noexcept override { x += tick.period() * in.value(); }
 };
@@ -98,10 +98,10 @@ class Faulty final : public Component {
   UpdateStatus update(const Tick& tick) noexcept override {
     if (tick.index >= fail_at) {  // >=: the real-time executor may skip releases
       fault("injected fault");
-      return UpdateStatus::fault;
+      return UpdateStatus::kFault;
     }
     out.write(1.0);
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Planar 2R arm of seed 002, the same robot as planar_2r_dh.yaml written as URDF: link frames
+<!-- The standard planar 2R arm, the same robot as planar_2r_dh.yaml written as URDF: link frames
      on the joint axes, the tip 0.4 m along link 2. Units: m, rad, kg, kg*m^2. -->
 <robot name="planar_2r">
   <link name="base"/>

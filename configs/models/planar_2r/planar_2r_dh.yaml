@@ -1,7 +1,8 @@
-# Planar 2R arm of seed 002 ("Typical robot description: DH"), standard DH:
+# The standard planar 2R arm (Siciliano et al. 2009, ch. 2), standard DH:
 #   link 1: a1, alpha 0, d 0, theta1*;  link 2: a2, alpha 0, d 0, theta2*.
-# The arm moves in the x-y plane of the base, gravity along -y (as in the seed's
-# closed-form dynamics). Dimensions and masses are ours (see README.md).
+# The arm moves in the x-y plane of the base, gravity along -y (as in the textbook
+# closed-form dynamics, Siciliano et al. 2009, sec. 7.3.2). Dimensions and masses
+# are ours (see README.md).
 # Units: m, rad, kg, kg*m^2.
 name: planar_2r
 convention: standard

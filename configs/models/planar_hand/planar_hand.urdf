@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A planar two-finger hand for the grasping work (seed 003, Murray-Li-Sastry ch. 6): a palm
+<!-- A planar two-finger hand for the grasping work (Murray, Li, Sastry 1994, ch. 6): a palm
      fixed to the base and two 3-link fingers, all joints about z, so the fingers move in the
      palm's x-y plane. A branching tree: both fingers hang off the palm. Phalanges 50/40/30 mm,
      50/40/30 g, thin rods (radius 8 mm); finger roots 60 mm apart. Units: m, rad, kg, kg*m^2. -->

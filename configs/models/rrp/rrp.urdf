@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The RRP robot of seed 004, the same robot as rrp_dh.yaml written as URDF. dh_frame0 is
+<!-- The RRP course report's robot, the same robot as rrp_dh.yaml written as URDF. dh_frame0 is
      the report's frame 0: Tz(d0) Rx(pi/2) from the base. Link frames of the two revolute
      joints sit on their axes; the prismatic link's frame is at the end effector.
      Units: m, rad, kg, kg*m^2. -->

@@ -1,4 +1,4 @@
-<!-- The RRP robot of seed 004 as MJCF, written for ganglion to match rrp.urdf exactly: the
+<!-- The RRP course report's robot as MJCF, written for ganglion to match rrp.urdf exactly: the
      fixed frame 0 (Tz(0.5) Rx(pi/2)) is folded into arm1's placement, quat w first. A dynamics
      oracle for the tests: armature, damping and frictionloss are 0, gravity 9.81 m/s^2 along
      -z. The links carry no geometry. The end effector (link3's origin, the URDF's 'tool') is the

@@ -1,4 +1,4 @@
-# The RRP robot of seed 004 (course report), standard DH, its Table 1:
+# The RRP course report's robot, standard DH, its Table 1:
 #   b-0: a 0,  alpha pi/2, d d0,        theta 0     (fixed base row)
 #   0-1: a a1, alpha 0,    d 0,         theta1*
 #   1-2: a a2, alpha 0,    d 0,         theta2*

@@ -1,7 +1,7 @@
-<!-- The RRP robot of seed 004 (rrp.xml, included unchanged) on a floor, with the stiff plane of
+<!-- The RRP course report's robot (rrp.xml, included unchanged) on a floor, with the stiff plane of
      the report's force-control experiments: the scene mujoco.robot simulates. Timestep 1 ms.
 
-     The plane: seed 004 sec. 7 puts it "at z = 0.5 with respect to frame 0", so that the
+     The plane: the report's sec. 7 puts it "at z = 0.5 with respect to frame 0", so that the
      end effector meets it along z0, the prismatic axis (the report's frame 0 is Tz(0.5) Rx(pi/2)
      from the base: z0 = world -y). In world coordinates it is the plane y = -0.5, normal +y,
      facing the robot. The end effector sits at z0 = l3 + d3 = 0.2 + q3; the tool's contact

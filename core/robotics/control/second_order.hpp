@@ -1,13 +1,13 @@
 #pragma once
 /// @file second_order.hpp
-/// The mass-spring-damper as error dynamics (seed 000): m e'' + d e' + k e = 0.
+/// The mass-spring-damper as error dynamics (Ogata 2010): m e'' + d e' + k e = 0.
 ///
 /// A PD law u = k (r - x) - d x' on a point mass m x'' = u gives exactly this
 /// closed loop for the error e = x - r after a step of the reference r, so a
 /// gain choice (k, d) is a choice of natural frequency and damping ratio:
 ///     omega_n = sqrt(k / m),   zeta = d / (2 sqrt(k m)).
-/// Critical damping (zeta = 1) is d = 2 sqrt(k m). (One slide of seed 000
-/// writes sqrt(2 k m); that is a slip: the characteristic polynomial
+/// Critical damping (zeta = 1) is d = 2 sqrt(k m). (Some lecture slides
+/// write sqrt(2 k m); that is a slip: the characteristic polynomial
 /// m s^2 + d s + k has a double root exactly when d^2 = 4 k m.)
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 /// @file constrained_dynamics.hpp
-/// Forward dynamics under Pfaffian velocity constraints A(q) qdot = 0 (seed
-/// 003, Murray-Li-Sastry ch. 6 sec. 2), holonomic or not, by Lagrange
+/// Forward dynamics under Pfaffian velocity constraints A(q) qdot = 0
+/// (Murray, Li, Sastry 1994, sec. 6.1), holonomic or not, by Lagrange
 /// multipliers:
 ///
 ///   M qddot + h + A^T lambda = tau,   A qddot + Adot qdot = 0

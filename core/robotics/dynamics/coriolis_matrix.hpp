@@ -1,7 +1,7 @@
 #pragma once
 /// @file coriolis_matrix.hpp
 /// The Coriolis matrix C(q, qdot) with C qdot = coriolis_times_qdot and
-/// Mdot - 2C skew-symmetric (the passivity property of seed 004 sec. 2 that
+/// Mdot - 2C skew-symmetric (the passivity property, Siciliano et al. 2009, ch. 7, that
 /// PD+g, adaptive and passivity-based controllers rely on).
 ///
 /// Among the matrices with C qdot equal to the Coriolis and centrifugal

@@ -1,6 +1,7 @@
 #pragma once
 /// @file energy.hpp
-/// Kinetic and potential energy of the rigid bodies (seed 004 sec. 2.1).
+/// Kinetic and potential energy of the rigid bodies (Siciliano et al. 2009, ch. 7; the RRP
+/// course report, sec. 2).
 ///
 ///   T = sum_i 1/2 v_i^T I_i v_i        (spatial velocity and inertia, body i's coordinates)
 ///   U = - sum_i m_i g^T p_Ci           (p_Ci the centre of mass of body i in the base, m)

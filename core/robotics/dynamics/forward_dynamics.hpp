@@ -2,7 +2,8 @@
 /// @file forward_dynamics.hpp
 /// Forward dynamics through the mass matrix, and its inverse:
 ///
-///   M(q) qddot = tau - h(q, qdot),   h = C qdot + g   (seed 002, seed 004 sec. 2)
+///   M(q) qddot = tau - h(q, qdot),   h = C qdot + g
+///   (Siciliano et al. 2009, ch. 7; the RRP course report, sec. 3)
 ///
 /// M from crba.hpp, h from rnea.hpp, solved by Cholesky (M = L L^T, M is
 /// symmetric positive definite). O(n^3) but with small constants; aba.hpp is

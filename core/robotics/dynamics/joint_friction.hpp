@@ -1,7 +1,8 @@
 #pragma once
 /// @file joint_friction.hpp
-/// Joint friction efforts, from each joint's JointDrive (seed 004's motor model
-/// plus the Panda's identified sigmoid, Gaz et al. 2019):
+/// Joint friction efforts, from each joint's JointDrive (the RRP course report's
+/// motor model, sec. 3; Siciliano et al. 2009, ch. 7; plus the Panda's
+/// identified sigmoid, Gaz et al. 2019):
 ///
 ///   tau_f = F_v qdot + F_s sign(qdot)
 ///         + A / (1 + exp(-alpha (qdot + s))) - A / (1 + exp(-alpha s))

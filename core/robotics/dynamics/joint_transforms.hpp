@@ -85,7 +85,8 @@ inline Spatial cross_force(const Spatial& v, const Spatial& f) {
   return out;
 }
 
-/// Reflected rotor inertia of joint i, k_r^2 I_m (seed 004's motor model), kg*m^2 or kg.
+/// Reflected rotor inertia of joint i, k_r^2 I_m (the RRP course report's motor model,
+/// sec. 4; Siciliano et al. 2009, ch. 7), kg*m^2 or kg.
 inline double rotor_inertia(const Joint& joint) {
   return joint.drive.gear_ratio * joint.drive.gear_ratio * joint.drive.rotor_inertia;
 }

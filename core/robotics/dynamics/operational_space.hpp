@@ -1,6 +1,6 @@
 #pragma once
 /// @file operational_space.hpp
-/// The operational-space (task-space) dynamics of one frame (seed 000; Khatib,
+/// The operational-space (task-space) dynamics of one frame (Khatib 1987; Khatib,
 /// "Inertial properties in robotic manipulation", 1995):
 ///
 ///   Lambda(q) xddot + eta(q, qdot) = F,          tau = J^T F + P tau_0

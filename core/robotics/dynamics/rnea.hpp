@@ -4,11 +4,12 @@
 ///
 ///   tau = M(q) qddot + C(q, qdot) qdot + g(q)
 ///
-/// (seed 002 "Newton-Euler", seed 004 sec. 2; Featherstone, "Rigid Body
-/// Dynamics Algorithms", Table 5.1). Rigid bodies plus the reflected rotor
+/// (Newton-Euler, Siciliano et al. 2009, ch. 7; the RRP course report, sec. 4;
+/// Featherstone, "Rigid Body Dynamics Algorithms", Table 5.1). Rigid bodies
+/// plus the reflected rotor
 /// inertia k_r^2 I_m qddot of each JointDrive; friction is separate
 /// (joint_friction.hpp: add its efforts to these).
-/// The seed's identities hold by construction and are tested:
+/// The RRP course report's identities (sec. 4) hold by construction and are tested:
 ///   g(q) = NE(q, 0, 0),  C qdot = NE(q, qdot, 0) - g,  M e_i = NE(q, 0, e_i) - g.
 ///
 /// Real-time safe: no allocation, no exceptions; vectors must have nq entries

@@ -1,7 +1,8 @@
 #pragma once
 /// @file analytic_ik.hpp
-/// Closed-form inverse kinematics of the seeds' arms: the planar 2R (seed 002,
-/// "Example 2 revisited") and the RRP robot (seed 004 sec. 1.3), both elbow branches.
+/// Closed-form inverse kinematics of two shipped arms: the planar 2R (Siciliano
+/// et al. 2009, ch. 2) and the RRP robot (the RRP course report, sec. 1.3), both
+/// elbow branches.
 
 #include <Eigen/Core>
 
@@ -21,7 +22,7 @@ enum class ElbowBranch {
 bool ik_planar_2r(double a1, double a2, const Eigen::Vector2d& tip, ElbowBranch branch,
                   Eigen::Vector2d& q);
 
-/// Dimensions of seed 004's RRP robot (its DH Table 1), m.
+/// Dimensions of the RRP course report's robot (its DH Table 1), m.
 struct RrpDimensions {
   double d0 = 0.5;  ///< height of frame 0 above the base
   double a1 = 0.5;  ///< first link
@@ -30,7 +31,7 @@ struct RrpDimensions {
 };
 
 /// RRP robot: (theta1, theta2, d3) (rad, rad, m) placing the end effector at
-/// `p` (3, m, base frame). From T_e^b (seed 004 sec. 1.2), p_y = -(l3 + d3),
+/// `p` (3, m, base frame). From T_e^b (the RRP course report, sec. 1.2), p_y = -(l3 + d3),
 /// so d3 = -p_y - l3 (the report prints p_y + l3, a sign slip); theta1, theta2
 /// solve the planar 2R problem for (p_x, p_z - d0). Returns false if out of reach.
 bool ik_rrp(const RrpDimensions& dims, const Eigen::Vector3d& p, ElbowBranch branch,

@@ -3,7 +3,7 @@
 /// Analytical Jacobian for Euler-angle orientation: the rows of d(x, phi)/dq.
 ///
 /// With omega = T(phi) phidot (orientation.hpp), J = T_A(phi) J_A and
-///   J_A = [ I 0 ; 0 T(phi)^-1 ] J        (seed 004 sec. 1.5, Siciliano eq. 3.66)
+///   J_A = [ I 0 ; 0 T(phi)^-1 ] J        (the RRP course report, sec. 1.5; Siciliano eq. 3.66)
 /// for phi the ZYX roll-pitch-yaw or the ZYZ angles of the frame's rotation.
 /// Singular where T(phi) is: pitch = +-pi/2 (RPY), theta = 0 or pi (ZYZ).
 

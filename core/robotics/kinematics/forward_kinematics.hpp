@@ -6,7 +6,8 @@
 ///   T_0i = T_0p * X_i * M_i(q_i),
 /// X_i the constant joint placement and M_i the joint motion, a rotation
 /// about the joint axis (Rodrigues) or a translation along it. For a DH chain
-/// this is the product of the A_i matrices of seed 002 / seed 004 sec. 1.2
+/// this is the product of the A_i matrices of Siciliano et al. 2009, ch. 2, and
+/// of the RRP course report, sec. 1.2
 /// (the loaders split each A_i into X_i and M_i). Frames: T_0f = T_0b * X_f.
 ///
 /// Real-time safe: no allocation, no exceptions. q must have nq entries

@@ -1,8 +1,8 @@
 #pragma once
 /// @file inverse_kinematics.hpp
 /// Numerical inverse kinematics: one differential-IK step for a real-time
-/// loop, and an iterative solver built from it (seed 002 "numerical
-/// solution": Jacobian transpose, pseudo-inverse, null space, damped
+/// loop, and an iterative solver built from it (numerical
+/// solution: Jacobian transpose, pseudo-inverse, null space, damped
 /// pseudo-inverse; Siciliano sec. 3.7; Buss, "Introduction to inverse
 /// kinematics with Jacobian transpose, pseudoinverse and damped least squares").
 ///

@@ -2,7 +2,7 @@
 /// @file jacobian.hpp
 /// Geometric Jacobian of any frame, or of any point fixed to a frame.
 ///
-/// Seed 002 "differential kinematics" / Siciliano eq. (3.30): column i of the
+/// Differential kinematics, Siciliano eq. (3.30): column i of the
 /// Jacobian of a point p is, if joint i is an ancestor of the point's body,
 ///   revolute:  [ z_i x (p - o_i) ; z_i ]      prismatic: [ z_i ; 0 ]
 /// and zero otherwise, with z_i the joint axis and o_i a point on it (the body

@@ -4,7 +4,7 @@
 /// (linear; angular) acceleration is J qddot + Jdot qdot.
 ///
 /// Forward recursion of velocities and of accelerations at qddot = 0 (the
-/// Newton-Euler forward pass of seed 004 sec. 3 / Siciliano eq. 7.107-7.111,
+/// Newton-Euler forward pass of the RRP course report, sec. 4 / Siciliano eq. 7.107-7.111,
 /// in base coordinates). For body i with parent p, axis z_i, r = o_i - o_p:
 ///   revolute:  w_i = w_p + z_i qd_i,   a_i = a_p + wd_p x r + w_p x (w_p x r),
 ///              wd_i = wd_p + (w_p x z_i) qd_i,             v_i = v_p + w_p x r

@@ -1,6 +1,6 @@
 #pragma once
 /// @file manipulability.hpp
-/// Distance-to-singularity measures of a Jacobian (seed 002 "singularities").
+/// Distance-to-singularity measures of a Jacobian (singularities, Siciliano et al. 2009, ch. 3).
 
 #include "robotics/model/data.hpp"
 

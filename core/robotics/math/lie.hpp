@@ -6,7 +6,7 @@
 /// no SE(3) exp/log and its AngleAxis(R) is not written for control errors.
 /// Twists are ordered (linear; angular), like the Jacobians of this library.
 /// References: Lynch & Park, Modern Robotics, eq. (3.51), (3.61), (3.88),
-/// (3.92); seed 002 (rotations, axis-angle).
+/// (3.92); Siciliano et al. 2009, ch. 2 (rotations, axis-angle).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -4,7 +4,7 @@
 /// T(phi), and orientation errors for control. Rotation matrices, unit
 /// quaternions and angle-axis themselves are Eigen's; SO(3) exp/log are in lie.hpp.
 ///
-/// Conventions (seed 002 "rotations"; Siciliano et al., Robotics: Modelling,
+/// Conventions (rotations: Siciliano et al., Robotics: Modelling,
 /// Planning and Control, sec. 2.4 and 3.6):
 /// - RPY: rpy = (roll, pitch, yaw), R = Rz(yaw) Ry(pitch) Rx(roll), the
 ///   fixed-axis X-Y-Z sequence; pitch in [-pi/2, pi/2].
@@ -34,7 +34,8 @@ Eigen::Vector3d zyz_from_rotation(const Eigen::Matrix3d& R);
 /// Columns: Rz(y)Ry(p) x, Rz(y) y, z. Singular at pitch = +-pi/2 (det = cos(pitch)).
 Eigen::Matrix3d rpy_rate_map(const Eigen::Vector3d& rpy);
 
-/// T(zyz) (3x3) with omega = T(zyz) d(zyz)/dt (Siciliano eq. 3.64, seed 004 sec. 1.5):
+/// T(zyz) (3x3) with omega = T(zyz) d(zyz)/dt (Siciliano eq. 3.64; the RRP course
+/// report, sec. 1.5):
 /// [0 -s(phi) c(phi)s(theta); 0 c(phi) s(phi)s(theta); 1 0 c(theta)]. Singular at
 /// theta = 0, pi (det = -sin(theta)).
 Eigen::Matrix3d zyz_rate_map(const Eigen::Vector3d& zyz);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file dh_loader.hpp
 /// Builds a Model from a Denavit-Hartenberg table written in YAML, in the
-/// standard (Denavit-Hartenberg / Siciliano, seed 002 and seed 004) or the
+/// standard (Denavit-Hartenberg / Siciliano, as in the RRP course report) or the
 /// modified (Craig; Franka's documentation) convention.
 ///
 ///   standard: A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i), joint i moves about z_{i-1}
@@ -9,7 +9,7 @@
 /// In both, row i holds the parameters on that row of the published table
 /// (for modified, the a and alpha written on row i are a_{i-1}, alpha_{i-1}).
 /// Revolute: theta_i = q_i + theta (the row's offset). Prismatic: d_i = q_i + d,
-/// so seed 004's "l3 + d3*" is `d: l3` on a prismatic row.
+/// so the RRP course report's "l3 + d3*" is `d: l3` on a prismatic row.
 ///
 /// File format (angles in rad; a number or "pi", "-pi/2", "2*pi/3"; lengths in m):
 /// ```yaml

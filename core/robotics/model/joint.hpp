@@ -2,11 +2,12 @@
 /// @file joint.hpp
 /// One actuated joint of a kinematic tree: its type, axis, limits and drive.
 
-#include <limits>
 #include <string>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include "robotics/math/constants.hpp"
 
 namespace ganglion {
 
@@ -20,7 +21,6 @@ enum class JointType {
 /// Limits of one joint; infinity where the source gives none.
 /// Units: rad, rad/s, rad/s^2, rad/s^3, N*m for revolute; m, m/s, m/s^2, m/s^3, N for prismatic.
 struct JointLimits {
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
   double position_min = -kInf;  ///< lower position limit
   double position_max = kInf;   ///< upper position limit
   double velocity = kInf;       ///< |qdot| bound
@@ -29,8 +29,9 @@ struct JointLimits {
   double effort = kInf;         ///< |tau| bound at the joint (after the gear)
 };
 
-/// Drive-train parameters of one joint, for dynamics (seed 004 Newton-Euler
-/// with motors: tau includes k_r^2 I_m qddot, F_v qdot and F_s sign(qdot)).
+/// Drive-train parameters of one joint, for dynamics (the RRP course report's
+/// Newton-Euler with motors, sec. 4; Siciliano et al. 2009, ch. 7: tau includes
+/// k_r^2 I_m qddot, F_v qdot and F_s sign(qdot)).
 struct JointDrive {
   double rotor_inertia = 0.0;     ///< motor rotor inertia about its axis, kg*m^2 (motor side)
   double gear_ratio = 1.0;        ///< k_r = motor speed / joint speed, dimensionless

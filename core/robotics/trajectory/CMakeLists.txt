@@ -1,5 +1,5 @@
 # Trajectories: polynomials, via-point splines, trapezoid/LSPB, the online
-# jerk-limited generator and Cartesian paths.
+# jerk-limited generator and Cartesian paths, each file after the ones it uses.
 target_sources(ganglion_robotics PRIVATE
   cubic_polynomial.cpp
   quintic_polynomial.cpp
@@ -7,7 +7,9 @@ target_sources(ganglion_robotics PRIVATE
   lspb.cpp
   trapezoidal_profile.cpp
   profile.cpp
-  profile_solver.cpp
   velocity_transfer.cpp
+  profile_solver.cpp
+  rest_to_rest_duration.cpp
+  axis_motion.cpp
   axis_planner.cpp
   cartesian_path.cpp)

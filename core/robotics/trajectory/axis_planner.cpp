@@ -6,7 +6,7 @@
 
 #include "robotics/types/joint_vector.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 namespace {
 
 // Tolerance for states sitting on a limit after a previous cycle's rounding.
@@ -271,4 +271,4 @@ ScalarSample sample_axis(const AxisPlan* axes, int i, double t) {
                       a.scale * r.acceleration, a.scale * r.jerk};
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

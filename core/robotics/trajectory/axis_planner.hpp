@@ -31,10 +31,11 @@
 /// Velocity interface: T = max(minimum_duration, max_i Tv_i) with Tv_i the
 /// minimum velocity-transfer time; other DoFs stretch their transfer to T.
 
+#include "robotics/trajectory/axis_motion.hpp"
 #include "robotics/trajectory/profile_solver.hpp"
 #include "robotics/trajectory/result.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// One DoF of a planned trajectory.
 struct AxisPlan {
@@ -79,4 +80,4 @@ Result plan(const PlanRequest& req, AxisPlan* axes, double& duration);
 /// State of DoF i of a plan at time t (s).
 ScalarSample sample_axis(const AxisPlan* axes, int i, double t);
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

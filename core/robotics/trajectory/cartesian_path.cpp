@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 CartesianPath::CartesianPath(const Pose& start, const Pose& end) : start_(start), end_(end) {
   start_.orientation.normalize();
@@ -60,4 +60,4 @@ CartesianState JerkLimitedCartesianMotion::at(double t) const {
   return path_.at(trajectory_.at_time(0, t));
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -11,7 +11,7 @@
 #include "robotics/trajectory/scalar_sample.hpp"
 #include "robotics/types/spatial.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Pose, velocity and acceleration of a frame on a Cartesian path, all in the
 /// world (base) frame.
@@ -98,4 +98,4 @@ class JerkLimitedCartesianMotion {
   Trajectory<1> trajectory_;
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

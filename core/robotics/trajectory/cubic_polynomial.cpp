@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 CubicPolynomial::CubicPolynomial(double t0, double tf, double q0, double v0, double qf, double vf)
     : t0_(t0), tf_(tf) {
@@ -34,4 +34,4 @@ ScalarSample CubicPolynomial::sample(double t) const {
   return out;
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -1,15 +1,15 @@
 #pragma once
 /// @file cubic_polynomial.hpp
 /// Cubic polynomial between two instants with position and velocity boundary
-/// conditions (seed 002, "Cubic Splines").
+/// conditions (Siciliano et al. 2009, ch. 4; Spong et al. 2006, ch. 5).
 
 #include "robotics/trajectory/scalar_sample.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// q(t) = c0 + c1 s + c2 s^2 + c3 s^3 with s = t - t0, on [t0, tf].
 ///
-/// Seed 002 writes the boundary conditions as a 4x4 system in the absolute
+/// Spong et al. 2006 write the boundary conditions as a 4x4 system in the absolute
 /// time t; we expand the polynomial around t0 instead, which is the same
 /// curve but keeps the system well conditioned for large t0. With
 /// h = tf - t0 and D = qf - q0 the system solves in closed form:
@@ -35,4 +35,4 @@ class CubicPolynomial {
   double c_[4];
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

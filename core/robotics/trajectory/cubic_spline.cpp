@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 namespace {
 
 // Index i of the segment [t_i, t_{i+1}] holding t (t already clamped).
@@ -111,4 +111,4 @@ ScalarSample QuinticSpline::sample(double t) const {
   return segments_[lo].sample(x);
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -9,7 +9,7 @@
 #include "robotics/trajectory/quintic_polynomial.hpp"
 #include "robotics/trajectory/scalar_sample.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// How the two free conditions of a C2 cubic spline are fixed.
 enum class SplineEnd {
@@ -20,8 +20,8 @@ enum class SplineEnd {
 /// Cubic spline q(t) through knots (t_i, q_i), i = 0..n, with continuous
 /// position, velocity and acceleration at every interior knot.
 ///
-/// Seed 002 notes that chaining cubics with chosen via velocities leaves
-/// jumps in the acceleration. Here the via velocities are not chosen: the
+/// Chaining cubics with chosen via velocities leaves jumps in the
+/// acceleration (Siciliano et al. 2009, ch. 4). Here the via velocities are not chosen: the
 /// knot accelerations M_i are the unknowns. On segment i (length h_i) the
 /// cubic with end accelerations M_i, M_{i+1} that interpolates q_i, q_{i+1} is
 ///   q(t) = M_i (t_{i+1} - t)^3 / (6 h_i) + M_{i+1} (t - t_i)^3 / (6 h_i)
@@ -83,4 +83,4 @@ class QuinticSpline {
   std::vector<QuinticPolynomial> segments_;
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -11,7 +11,7 @@
 #include "robotics/trajectory/result.hpp"
 #include "robotics/types/joint_vector.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Vector of one value per DoF: size N, or run-time size <= kMaxJoints with
 /// inline storage when N is Eigen::Dynamic.
@@ -78,4 +78,4 @@ struct InputParameter {
   bool operator!=(const InputParameter& o) const { return !(*this == o); }
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

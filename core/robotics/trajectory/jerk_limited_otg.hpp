@@ -34,9 +34,10 @@
 ///  follows as a hint, which keeps re-planning on the synchronised duration.
 ///  Near the end of a motion every DoF's feasible window shrinks to a sliver
 ///  next to its minimum transfer time, where the extremal profiles are
-///  built with care (profile_solver.cpp, max_profile and
-///  fixed_duration_motion): a profile of exactly the requested duration, a
-///  lone surviving extremal shape, or two shapes in either order. Time-
+///  built with care (max_profile in profile_solver.cpp,
+///  fixed_duration_motion in axis_motion.cpp): a profile of exactly the
+///  requested duration, a lone surviving extremal shape, or two shapes in
+///  either order. Time-
 ///  synchronised motions re-planned every 1 ms finish with the one-shot
 ///  plan (tested on 300 random 2-4 DoF motions, and 1000 more 3-DoF ones by
 ///  hand); one-DoF and phase-synchronised motions re-plan onto themselves.
@@ -47,7 +48,7 @@
 #include "robotics/trajectory/result.hpp"
 #include "robotics/trajectory/trajectory.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Online trajectory generator for N DoFs (Eigen::Dynamic: run-time count
 /// up to kMaxJoints).
@@ -147,4 +148,4 @@ class JerkLimitedOtg {
   bool has_last_ = false;
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

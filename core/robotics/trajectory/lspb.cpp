@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 Lspb::Lspb(double t0, double tf, double q0, double qf, double cruise_velocity)
     : t0_(t0), tf_(tf), q0_(q0), qf_(qf) {
@@ -56,4 +56,4 @@ ScalarSample Lspb::sample(double t) const {
   return out;
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -1,12 +1,12 @@
 #pragma once
 /// @file lspb.hpp
-/// Linear segment with parabolic blends (seed 002, "Alternatives to Splines";
+/// Linear segment with parabolic blends (Siciliano et al. 2009, ch. 4;
 /// Spong, Hutchinson and Vidyasagar, sec. 5.5.2): rest to rest in a given
 /// time with a chosen cruise velocity.
 
 #include "robotics/trajectory/scalar_sample.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Velocity-trapezoid from (q0, rest) at t0 to (qf, rest) at tf: constant
 /// acceleration alpha for a blend time tb, cruise at velocity V, constant
@@ -36,4 +36,4 @@ class Lspb {
   double v_ = 0.0, a_ = 0.0, tb_ = 0.0;
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -5,7 +5,7 @@
 #include "robotics/trajectory/input_parameter.hpp"
 #include "robotics/trajectory/trajectory.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Output of JerkLimitedOtg<N>::update(): the state one cycle ahead and the
 /// trajectory it was sampled from. Fixed-capacity storage.
@@ -30,4 +30,4 @@ struct OutputParameter {
   }
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

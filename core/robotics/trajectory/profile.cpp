@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 ScalarSample Profile::at(double time) const {
   if (time <= 0.0) {
@@ -40,4 +40,4 @@ void Profile::velocity_range(double& lo, double& hi) const {
   }
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -8,7 +8,7 @@
 
 #include "robotics/trajectory/scalar_sample.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Piecewise-cubic motion of one DoF: segment k lasts t[k] >= 0 s with
 /// constant jerk j[k]; p, v, a hold the state at the start of each segment
@@ -64,4 +64,4 @@ inline ScalarSample integrate(double p, double v, double a, double jk, double dt
   return s;
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -4,13 +4,16 @@
 #include <cmath>
 #include <limits>
 
-namespace ganglion::trajectory {
+// The method of profile_solver.hpp in two steps: first the extremal profiles
+// of one duration T (maximiser_shape, max_profile; the minimiser is the
+// maximiser of the mirrored problem), then the search over T for the
+// durations whose extremal profiles bracket the target (DurationProblem, the
+// grid walk, feasible_durations, minimum_duration_search).
+
+namespace ganglion {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Grid resolution of the feasible-duration search over [Tv, Tc].
-constexpr int kGrid = 24;
 
 // Relative tolerance on accelerations when choosing the extremal shape.
 constexpr double kShapeTol = 1e-8;
@@ -85,38 +88,6 @@ Shape maximiser_shape(double T, double a0, double dv, double af, const AxisLimit
     consider(amax, amin, t2, R - t2);
   }
   return best;
-}
-
-// Bracketed root of a continuous function with F(lo) < 0 <= F(hi) by the
-// Illinois variant of regula falsi (bisection where a value is infinite).
-// Stops once |F| <= ftol or the bracket is at rounding level.
-template <typename F>
-double bracketed_root(F&& fun, double lo, double hi, double flo, double fhi, double ftol) {
-  int side = 0;
-  for (int it = 0; it < 100; ++it) {
-    if (hi - lo <= 1e-14 * (1.0 + hi)) break;
-    double x = 0.5 * (lo + hi);
-    if (std::isfinite(flo) && std::isfinite(fhi)) {
-      const double xs = hi - fhi * (hi - lo) / (fhi - flo);
-      if (xs > lo && xs < hi) x = xs;
-    }
-    const double fx = fun(x);
-    // Converged in value and, when the function is flat, in time as well: a
-    // duration error would otherwise drift across re-planning cycles.
-    if (fx == 0.0 || (std::abs(fx) <= ftol && hi - lo <= 1e-9 * (1.0 + hi))) return x;
-    if (fx >= 0.0) {
-      hi = x;
-      fhi = fx;
-      if (side == 1) flo *= 0.5;
-      side = 1;
-    } else {
-      lo = x;
-      flo = fx;
-      if (side == -1) fhi *= 0.5;
-      side = -1;
-    }
-  }
-  return hi;
 }
 
 // A maximiser problem with its duration-independent transfers precomputed.
@@ -201,6 +172,9 @@ bool min_displacement_profile(double T, const AxisState& s, double vf, double af
 
 namespace {
 
+// Grid resolution of the feasible-duration search over [Tv, Tc].
+constexpr int kGrid = 24;
+
 // Grid over [a, end]: kLocal points over 1.5 times the problem's own time
 // scale tau (where the narrow features of f and g live when the limits are
 // far away), then the rest up to end, each part quadratically denser
@@ -233,6 +207,76 @@ double time_scale(const AxisState& s, const AxisState& t, const AxisLimits& l) {
   const double J = l.jmax;
   return std::cbrt(std::abs(t.p - s.p) / J) + std::sqrt((std::abs(s.v) + std::abs(t.v)) / J) +
          (std::abs(s.a) + std::abs(t.a)) / J;
+}
+
+// One DoF's position problem as the duration search sees it (file comment
+// of profile_solver.hpp): the maximiser and the mirrored maximiser with
+// their transfers computed once, and the two functions whose non-negative
+// sets intersect to the feasible durations,
+//     f(T) = Pmax(T) - D,   g(T) = D - Pmin(T),
+// both -inf where no profile of duration T reaches (vf, af). Beyond Tc both
+// are linear with slopes sf = vmax and sg = -vmin. f and g share one scratch
+// profile, so the problem is used by one caller at a time.
+struct DurationProblem {
+  MaxContext hi;  // maximiser: its final position is Pmax
+  MaxContext lo;  // mirrored maximiser: its final position is -Pmin
+  double pf;      // target position, unit
+  double Tc;      // from here on both extremal profiles cruise, s
+  double ptol;    // position_tolerance(D), unit
+  double tau;     // time_scale(), s
+  double sf, sg;  // slopes of f and g beyond Tc, unit/s
+  Profile prof;   // scratch of f and g
+
+  DurationProblem(const AxisState& s, const AxisState& target, const AxisLimits& l)
+      : hi(s, target.v, target.a, l),
+        lo(MaxContext::mirrored(s, target.v, target.a, l)),
+        pf(target.p),
+        Tc(std::max({hi.fastest.duration, hi.up.duration + hi.down.duration,
+                     lo.up.duration + lo.down.duration})),
+        ptol(position_tolerance(target.p - s.p)),
+        tau(time_scale(s, target, l)),
+        sf(l.vmax),
+        sg(-l.vmin) {}
+  double f(double T) {
+    if (!max_profile(hi, T, prof)) return -kInf;
+    return prof.p[prof.n] - pf;
+  }
+  double g(double T) {
+    if (!max_profile(lo, T, prof)) return -kInf;
+    return pf + prof.p[prof.n];
+  }
+};
+
+// Bracketed root of a continuous function with F(lo) < 0 <= F(hi) by the
+// Illinois variant of regula falsi (bisection where a value is infinite).
+// Stops once |F| <= ftol or the bracket is at rounding level.
+template <typename F>
+double bracketed_root(F&& fun, double lo, double hi, double flo, double fhi, double ftol) {
+  int side = 0;
+  for (int it = 0; it < 100; ++it) {
+    if (hi - lo <= 1e-14 * (1.0 + hi)) break;
+    double x = 0.5 * (lo + hi);
+    if (std::isfinite(flo) && std::isfinite(fhi)) {
+      const double xs = hi - fhi * (hi - lo) / (fhi - flo);
+      if (xs > lo && xs < hi) x = xs;
+    }
+    const double fx = fun(x);
+    // Converged in value and, when the function is flat, in time as well: a
+    // duration error would otherwise drift across re-planning cycles.
+    if (fx == 0.0 || (std::abs(fx) <= ftol && hi - lo <= 1e-9 * (1.0 + hi))) return x;
+    if (fx >= 0.0) {
+      hi = x;
+      fhi = fx;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    } else {
+      lo = x;
+      flo = fx;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    }
+  }
+  return hi;
 }
 
 // Sorted disjoint intervals, the last one possibly unbounded.
@@ -291,25 +335,25 @@ IntervalList sign_intervals(F&& fun, const double* times, const double* values, 
   return out;
 }
 
-// Appends {T in [a, b] : f(T) >= 0 and g(T) >= 0} to `out`, for f, g
-// continuous on [a, b]; b = +inf means f, g are linear with slopes sf, sg > 0
-// beyond Tc (see the file comment). Both are sampled on a grid over [a, b]
-// (or [a, Tc]) that is quadratically denser near a, each one's own sign
-// changes are refined (each varies slowly even where the window between
-// them is narrow), and the two sets are intersected.
-template <typename F, typename G>
-void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, double sf, double sg,
-                    double tol, FeasibleDurations& out) {
+// Appends {T in [a, b] : f(T) >= 0 and g(T) >= 0} of problem p to `out`,
+// for f, g continuous on [a, b]; b = +inf means beyond Tc, where f and g are
+// linear (see the file comment). Both are sampled on a grid over [a, b] (or
+// [a, Tc]) that is quadratically denser near a, each one's own sign changes
+// are refined (each varies slowly even where the window between them is
+// narrow), and the two sets are intersected.
+void scan_intervals(DurationProblem& p, double a, double b, FeasibleDurations& out) {
+  auto f = [&p](double T) { return p.f(T); };
+  auto g = [&p](double T) { return p.g(T); };
   const bool unbounded = std::isinf(b);
-  const double end = unbounded ? std::max(a, Tc) : b;
+  const double end = unbounded ? std::max(a, p.Tc) : b;
   double times[kGrid + 1], fv[kGrid + 1], gv[kGrid + 1];
-  const int m = fill_grid(a, end, tau, times);
+  const int m = fill_grid(a, end, p.tau, times);
   for (int k = 0; k <= m; ++k) {
     fv[k] = f(times[k]);
     gv[k] = g(times[k]);
   }
-  const IntervalList fs = sign_intervals(f, times, fv, m, sf, tol, unbounded);
-  const IntervalList gs = sign_intervals(g, times, gv, m, sg, tol, unbounded);
+  const IntervalList fs = sign_intervals(f, times, fv, m, p.sf, p.ptol, unbounded);
+  const IntervalList gs = sign_intervals(g, times, gv, m, p.sg, p.ptol, unbounded);
   int i = 0, j = 0;
   while (i < fs.count && j < gs.count && out.count < FeasibleDurations::kMaxIntervals) {
     const double lo = std::max(fs.lo[i], gs.lo[j]), hi = std::min(fs.hi[i], gs.hi[j]);
@@ -323,12 +367,13 @@ void scan_intervals(F&& f, G&& g, double a, double b, double Tc, double tau, dou
 }
 
 // The earliest T in [a, b] with f(T) >= 0 and g(T) >= 0 (same conventions
-// as scan_intervals), walking the grid cell by cell and stopping at the
-// first cell where both sets overlap, so that finding a minimum duration
-// costs only the evaluations up to it. f is evaluated at every grid point,
-// g only in cells where f is non-negative somewhere; first_feasible() below
-// calls it with the function that is negative at a in the role of f (f + g
-// = Pmax - Pmin >= 0, so at most one of them is negative anywhere).
+// as scan_intervals, sf and sg the slopes beyond Tc), walking the grid cell
+// by cell and stopping at the first cell where both sets overlap, so that
+// finding a minimum duration costs only the evaluations up to it. f is
+// evaluated at every grid point, g only in cells where f is non-negative
+// somewhere; first_feasible() below calls it with the function that is
+// negative at a in the role of f (f + g = Pmax - Pmin >= 0, so at most one
+// of them is negative anywhere).
 template <typename F, typename G>
 bool walk_feasible(F&& f, G&& g, double f0, double g0, double a, double b, double Tc, double tau,
                    double sf, double sg, double tol, double& T) {
@@ -390,16 +435,20 @@ bool walk_feasible(F&& f, G&& g, double f0, double g0, double a, double b, doubl
   return std::isfinite(T);
 }
 
-template <typename F, typename G>
-bool first_feasible(F&& f, G&& g, double a, double b, double Tc, double tau, double sf, double sg,
-                    double tol, double& T) {
+// The earliest feasible T in [a, b] of problem p (conventions of
+// scan_intervals): a itself, or the walk with the function that is negative
+// at a in the role of f.
+bool first_feasible(DurationProblem& p, double a, double b, double& T) {
+  auto f = [&p](double t) { return p.f(t); };
+  auto g = [&p](double t) { return p.g(t); };
+  const double tol = p.ptol;
   const double f0 = f(a), g0 = g(a);
   if (f0 >= -tol && g0 >= -tol) {
     T = a;
     return true;
   }
-  if (f0 >= -tol) return walk_feasible(g, f, g0, f0, a, b, Tc, tau, sg, sf, tol, T);
-  return walk_feasible(f, g, f0, g0, a, b, Tc, tau, sf, sg, tol, T);
+  if (f0 >= -tol) return walk_feasible(g, f, g0, f0, a, b, p.Tc, p.tau, p.sg, p.sf, tol, T);
+  return walk_feasible(f, g, f0, g0, a, b, p.Tc, p.tau, p.sf, p.sg, tol, T);
 }
 
 // A lower bound on the time to cover d > 0 (unit) from velocity v0 with
@@ -425,90 +474,25 @@ double reach_time(double d, double v0, double V, double A) {
 
 bool feasible_durations(const AxisState& s, const AxisState& target, const AxisLimits& l,
                         FeasibleDurations& out) {
-  const double D = target.p - s.p;
-  const MaxContext hi(s, target.v, target.a, l);
-  const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
-  const double Tv = hi.fastest.duration;
-  const double Tc =
-      std::max({Tv, hi.up.duration + hi.down.duration, lo.up.duration + lo.down.duration});
-  const double ptol = position_tolerance(D);
-  const double tau = time_scale(s, target, l);
-
-  // f(T) = Pmax(T) - D and g(T) = D - Pmin(T); the minimiser is the mirrored
-  // maximiser, whose final position is -Pmin.
-  Profile prof;
-  auto f = [&](double T) {
-    if (!max_profile(hi, T, prof)) return -kInf;
-    return prof.p[prof.n] - target.p;
-  };
-  auto g = [&](double T) {
-    if (!max_profile(lo, T, prof)) return -kInf;
-    return target.p + prof.p[prof.n];
-  };
+  DurationProblem p(s, target, l);
   // The extremal profiles exist only where (vf, af) is reachable at all:
   // scan f and g separately on each of those intervals.
   FeasibleDurations reach;
   out.count = 0;
   if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
-  for (int k = 0; k < reach.count; ++k) {
-    scan_intervals(f, g, reach.lo[k], reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, out);
-  }
+  for (int k = 0; k < reach.count; ++k) scan_intervals(p, reach.lo[k], reach.hi[k], out);
   // Beyond both Tc and the start of the last reachable interval, f and g are
   // linear and increasing: from their roots on, every duration works.
-  double end = std::max(Tc, reach.lo[reach.count - 1]);
-  double fe = f(end), ge = g(end);
+  double end = std::max(p.Tc, reach.lo[reach.count - 1]);
+  double fe = p.f(end), ge = p.g(end);
   if (!std::isfinite(fe) || !std::isfinite(ge)) {  // on the reachability boundary
     end += 1e-9 * (1.0 + end);
-    fe = f(end);
-    ge = g(end);
+    fe = p.f(end);
+    ge = p.g(end);
   }
   out.guaranteed = end + std::max({0.0, -fe / l.vmax, ge < 0.0 ? ge / l.vmin : 0.0});
   if (!std::isfinite(out.guaranteed)) return false;
   return out.count > 0 && std::isinf(out.hi[out.count - 1]);
-}
-
-double rest_to_rest_duration(double D, const AxisLimits& lim) {
-  if (std::abs(D) <= position_tolerance(D)) return 0.0;
-  // Towards positive D: speed up under amax (A), slow down under -amin (B);
-  // negative D is the mirror image.
-  const double J = lim.jmax, V = D > 0.0 ? lim.vmax : -lim.vmin;
-  const double A = D > 0.0 ? lim.amax : -lim.amin, B = D > 0.0 ? -lim.amin : lim.amax;
-  const double d = std::abs(D);
-  // Time from rest to rest at peak velocity vp under acceleration limit c:
-  // a trapezoid in acceleration if vp >= c^2 / J, a triangle otherwise; by
-  // symmetry it covers vp t / 2.
-  auto side = [J](double vp, double c) {
-    return vp >= c * c / J ? vp / c + c / J : 2.0 * std::sqrt(vp / J);
-  };
-  auto dist = [&](double vp) { return 0.5 * vp * (side(vp, A) + side(vp, B)); };
-  if (dist(V) <= d) return side(V, A) + side(V, B) + (d - dist(V)) / V;
-  // No cruise: the peak vp < V solves dist(vp) = d, dist increasing.
-  const double C = std::min(A, B), E = std::max(A, B);
-  double vp;
-  if (dist(C * C / J) >= d) {
-    vp = std::cbrt(0.25 * d * d * J);  // both triangles: 2 vp^1.5 / sqrt(J) = d
-  } else if (dist(E * E / J) <= d) {
-    // Both trapezoids: (1/A + 1/B) vp^2 / 2 + (A + B) vp / (2 J) = d.
-    const double qa = 0.5 * (1.0 / A + 1.0 / B), qb = 0.5 * (A + B) / J;
-    vp = 2.0 * d / (qb + std::sqrt(qb * qb + 4.0 * qa * d));
-  } else {
-    // Trapezoid on the weaker side, triangle on the other; with y = sqrt(vp):
-    // F(y) = y^4 / (2 C) + y^3 / sqrt(J) + y^2 C / (2 J) - d, convex and
-    // increasing for y > 0, so Newton from the bracket's upper end descends
-    // monotonically onto the root.
-    const double sJ = std::sqrt(J);
-    double y = E / sJ;
-    for (int it = 0; it < 60; ++it) {
-      const double y2 = y * y;
-      const double F = y2 * y2 / (2.0 * C) + y2 * y / sJ + y2 * C / (2.0 * J) - d;
-      const double dF = 2.0 * y2 * y / C + 3.0 * y2 / sJ + y * C / J;
-      const double step = F / dF;
-      y -= step;
-      if (!(std::abs(step) > 1e-15 * y)) break;
-    }
-    vp = y * y;
-  }
-  return side(vp, A) + side(vp, B);
 }
 
 bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLimits& l, double& T) {
@@ -521,73 +505,21 @@ bool minimum_duration(const AxisState& s, const AxisState& target, const AxisLim
 
 bool minimum_duration_search(const AxisState& s, const AxisState& target, const AxisLimits& l,
                              double& T) {
-  const double D = target.p - s.p;
-  const MaxContext hi(s, target.v, target.a, l);
-  const MaxContext lo = MaxContext::mirrored(s, target.v, target.a, l);
-  const double Tv = hi.fastest.duration;
-  const double Tc =
-      std::max({Tv, hi.up.duration + hi.down.duration, lo.up.duration + lo.down.duration});
-  const double ptol = position_tolerance(D);
-  const double tau = time_scale(s, target, l);
-  Profile prof;
-  auto f = [&](double t) {
-    if (!max_profile(hi, t, prof)) return -kInf;
-    return prof.p[prof.n] - target.p;
-  };
-  auto g = [&](double t) {
-    if (!max_profile(lo, t, prof)) return -kInf;
-    return target.p + prof.p[prof.n];
-  };
+  DurationProblem p(s, target, l);
   FeasibleDurations reach;
   if (!velocity_feasible_durations(s, target.v, target.a, l, reach)) return false;
   // No duration below `skip` can be feasible (see reach_time), so the walk
   // starts there.
+  const double D = target.p - s.p;
   double skip = 0.0;
-  if (D > ptol) skip = reach_time(D - ptol, s.v, l.vmax, l.amax);
-  if (D < -ptol) skip = reach_time(-D - ptol, -s.v, -l.vmin, -l.amin);
+  if (D > p.ptol) skip = reach_time(D - p.ptol, s.v, l.vmax, l.amax);
+  if (D < -p.ptol) skip = reach_time(-D - p.ptol, -s.v, -l.vmin, -l.amin);
   for (int k = 0; k < reach.count; ++k) {
     if (reach.hi[k] < skip) continue;
     const double a = std::max(reach.lo[k], skip);
-    if (first_feasible(f, g, a, reach.hi[k], Tc, tau, l.vmax, -l.vmin, ptol, T)) return true;
+    if (first_feasible(p, a, reach.hi[k], T)) return true;
   }
   return false;
 }
 
-ScalarSample AxisMotion::at(double t) const {
-  const ScalarSample u = upper.at(t);
-  if (weight == 1.0) return u;
-  const ScalarSample d = lower.at(t);
-  const double w = weight, r = 1.0 - weight;
-  return ScalarSample{w * u.position + r * d.position, w * u.velocity + r * d.velocity,
-                      w * u.acceleration + r * d.acceleration, w * u.jerk + r * d.jerk};
-}
-
-double fixed_duration_motion(double T, const AxisState& s, const AxisState& target,
-                             const AxisLimits& l, AxisMotion& out) {
-  const bool has_upper = max_displacement_profile(T, s, target.v, target.a, l, out.upper);
-  const bool has_lower = min_displacement_profile(T, s, target.v, target.a, l, out.lower);
-  if (!has_upper && !has_lower) return kInf;
-  if (!has_upper || !has_lower) {
-    // Only one shape of duration T exists: on the edge of a sliver of
-    // reachable durations (the velocity transfer's jump at the direct ramp,
-    // where a re-planned DoF that follows its ramp ends), within rounding of
-    // T. That profile alone is the motion; its end error is reported.
-    if (!has_upper) out.upper = out.lower;
-    out.weight = 1.0;
-    return std::abs(out.upper.p[out.upper.n] - target.p);
-  }
-  const double pu = out.upper.p[out.upper.n], pl = out.lower.p[out.lower.n];
-  const double span = pu - pl;
-  // Any two admissible profiles blend; normally pu >= pl, but next to a
-  // sliver of reachable durations the maximiser's formulas can return a
-  // valid but non-extremal shape that ends below the minimiser (by ~1e-8).
-  // The same formula then still picks the blend, or the end nearer the
-  // target, for either order.
-  double w = 1.0;
-  if (span != 0.0) w = std::clamp((target.p - pl) / span, 0.0, 1.0);
-  out.weight = w;
-  const double reached = w * pu + (1.0 - w) * pl;
-  return std::abs(reached - target.p);
-}
-
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

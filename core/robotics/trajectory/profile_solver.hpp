@@ -1,9 +1,11 @@
 #pragma once
 /// @file profile_solver.hpp
 /// The one-DoF mathematics of the jerk-limited generator: minimum-time
-/// velocity transfers, the extremal (largest and smallest displacement)
-/// profiles of a fixed duration, the set of feasible durations with its
-/// blocked intervals, and the fixed-duration motion used for synchronisation.
+/// velocity transfers (velocity_transfer.hpp), the extremal (largest and
+/// smallest displacement) profiles of a fixed duration, the set of feasible
+/// durations with its blocked intervals (this header), the closed-form
+/// minimum duration of rest-to-rest moves (rest_to_rest_duration.hpp), and
+/// the fixed-duration motion used for synchronisation (axis_motion.hpp).
 ///
 /// The problem for one DoF. Move from (p0, v0, a0) to (pf, vf, af) with
 /// |jerk| <= J, amin <= a <= amax, vmin <= v <= vmax. The dynamics are the
@@ -71,9 +73,10 @@
 /// benchmark distribution.
 
 #include "robotics/trajectory/profile.hpp"
+#include "robotics/trajectory/rest_to_rest_duration.hpp"
 #include "robotics/trajectory/velocity_transfer.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Final-position tolerance (unit) for a DoF moving a distance D: a plan is
 /// accepted when it ends this close to its target. The same bound decides
@@ -109,35 +112,4 @@ bool minimum_duration(const AxisState& start, const AxisState& target, const Axi
 bool minimum_duration_search(const AxisState& start, const AxisState& target, const AxisLimits& lim,
                              double& T);
 
-/// Closed-form minimum duration (s) of a rest-to-rest move by D (unit),
-/// asymmetric limits allowed. The time-optimal profile speeds up to a peak
-/// velocity vp under the acceleration limit of the direction of motion,
-/// possibly cruises at the velocity limit, and slows down under the
-/// opposite limit; each half is a trapezoid in acceleration (vp >= c^2 / J,
-/// lasting vp / c + c / J) or a triangle (2 sqrt(vp / J)) and covers vp
-/// times half its duration. With a cruise the duration is explicit;
-/// otherwise vp solves a cubic-root, quadratic or (one trapezoid, one
-/// triangle: only with asymmetric limits) a quartic equation in sqrt(vp),
-/// the last by a monotone Newton iteration. For a rest-to-rest DoF every
-/// duration from this one on is feasible (waiting at the start is allowed),
-/// so there are no blocked intervals.
-double rest_to_rest_duration(double D, const AxisLimits& lim);
-
-/// A position-controlled DoF over a fixed duration: the blend of the two
-/// extremal profiles (see the file comment). weight 1 uses `upper` alone.
-struct AxisMotion {
-  Profile upper;        ///< maximal-displacement profile of the duration
-  Profile lower;        ///< minimal-displacement profile of the duration
-  double weight = 1.0;  ///< w in [0, 1]
-  /// State at time t (s) since the start.
-  ScalarSample at(double t) const;
-  double duration() const { return upper.duration; }  ///< s
-};
-
-/// Builds the motion of duration T reaching `target`. Returns the final
-/// position error (unit) that remains, 0 when T is feasible; +inf if T is
-/// below the minimum transfer time.
-double fixed_duration_motion(double T, const AxisState& start, const AxisState& target,
-                             const AxisLimits& lim, AxisMotion& out);
-
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

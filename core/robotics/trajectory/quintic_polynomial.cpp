@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 QuinticPolynomial::QuinticPolynomial(double t0, double tf, const BoundaryState& start,
                                      const BoundaryState& end)
@@ -46,4 +46,4 @@ ScalarSample QuinticPolynomial::sample(double t) const {
   return out;
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -1,11 +1,11 @@
 #pragma once
 /// @file quintic_polynomial.hpp
 /// Quintic polynomial between two instants with position, velocity and
-/// acceleration boundary conditions (seed 002, "Quintic Splines").
+/// acceleration boundary conditions (Siciliano et al. 2009, ch. 4; Spong et al. 2006, ch. 5).
 
 #include "robotics/trajectory/scalar_sample.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Boundary state of one axis for a quintic: position, velocity, acceleration.
 struct BoundaryState {
@@ -16,8 +16,7 @@ struct BoundaryState {
 
 /// q(t) = sum_k c_k s^k (k = 0..5), s = t - t0, on [t0, tf].
 ///
-/// Seed 002 gives the 6x6 boundary system in absolute time (its printed
-/// polynomial has a typo, "a5 t^3" for a5 t^5). Expanded around t0 with
+/// Spong et al. 2006 give the 6x6 boundary system in absolute time. Expanded around t0 with
 /// h = tf - t0, D = qf - q0 it solves in closed form:
 ///   c0 = q0, c1 = v0, c2 = a0 / 2,
 ///   c3 = ( 20 D - (8 vf + 12 v0) h - (3 a0 -   af) h^2) / (2 h^3),
@@ -42,4 +41,4 @@ class QuinticPolynomial {
   double c_[6];
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -3,7 +3,7 @@
 /// Result codes and options of the online jerk-limited generator. The real-
 /// time path never throws: every call returns one of these.
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Outcome of JerkLimitedOtg::calculate() and update().
 enum class Result : int {
@@ -41,4 +41,4 @@ enum class Synchronization {
 /// Longest trajectory the generator will plan, s.
 inline constexpr double kMaxDuration = 1e4;
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

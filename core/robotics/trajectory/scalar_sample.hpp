@@ -3,7 +3,7 @@
 /// The kinematic state of one axis at one instant, as every 1-D trajectory
 /// in this folder returns it.
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Position and its first three time derivatives for one axis. Units follow
 /// the axis: rad (rad/s, rad/s^2, rad/s^3) for revolute, m (m/s, ...) for
@@ -15,4 +15,4 @@ struct ScalarSample {
   double jerk = 0.0;          ///< d3q/dt3, rad/s^3 or m/s^3
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

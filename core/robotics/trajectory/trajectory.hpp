@@ -7,7 +7,7 @@
 #include "robotics/trajectory/axis_planner.hpp"
 #include "robotics/trajectory/input_parameter.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// The result of JerkLimitedOtg<N>::calculate(): one AxisPlan per DoF and
 /// the common duration. Fixed-capacity storage, never allocates.
@@ -61,4 +61,4 @@ class Trajectory {
   int dofs_ = 0;
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 double trapezoid_min_duration(double distance, double vmax, double amax) {
   const double d = std::abs(distance);
@@ -85,4 +85,4 @@ void SynchronizedTrapezoid::sample(double t, JointVector& q, JointVector& qd,
   }
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

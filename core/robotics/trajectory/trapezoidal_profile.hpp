@@ -10,11 +10,11 @@
 
 #include <vector>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Shortest duration (s) to move a distance |D| from rest to rest with
-/// |v| <= vmax, |a| <= amax (seed 002, "Trapezoidal Minimum Time
-/// Trajectories"). Accelerating at amax for ta = vmax / amax covers
+/// |v| <= vmax, |a| <= amax (minimum-time trajectories, Spong et al. 2006,
+/// ch. 5). Accelerating at amax for ta = vmax / amax covers
 /// vmax^2 / (2 amax); so if |D| >= vmax^2 / amax the profile is a trapezoid,
 ///   T = |D| / vmax + vmax / amax,
 /// otherwise a triangle that peaks at sqrt(|D| amax) after ta = sqrt(|D| / amax):
@@ -69,4 +69,4 @@ class SynchronizedTrapezoid {
   std::vector<TrapezoidalProfile> axes_;
 };
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

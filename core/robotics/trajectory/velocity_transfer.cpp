@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ganglion::trajectory {
+namespace ganglion {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -176,4 +176,4 @@ bool velocity_fixed_duration(double T, const AxisState& s, double vf, double af,
   return std::abs(out.v[out.n] - vf) <= 1e-9 * (1.0 + std::abs(vf) + std::abs(s.v));
 }
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

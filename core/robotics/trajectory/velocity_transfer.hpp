@@ -16,7 +16,7 @@
 
 #include "robotics/trajectory/profile.hpp"
 
-namespace ganglion::trajectory {
+namespace ganglion {
 
 /// Limits of one DoF. vmin < 0 < vmax, amin < 0 < amax, jmax > 0.
 struct AxisLimits {
@@ -82,4 +82,4 @@ bool velocity_feasible_durations(const AxisState& start, double vf, double af,
 bool velocity_fixed_duration(double T, const AxisState& start, double vf, double af,
                              const AxisLimits& lim, Profile& out);
 
-}  // namespace ganglion::trajectory
+}  // namespace ganglion

@@ -63,7 +63,7 @@ class NanInjector final : public Component {
   static constexpr const char* kType = "test.nan_injector";
   static constexpr const char* kDoc = "passes efforts, then injects a NaN";
   static std::vector<ParamSpec> param_specs() {
-    return {{"at", ParamType::real, 1.0, 0.0, 1e9, "s", "time of the NaN"}};
+    return {param::real("at", 1.0).range(0.0, 1e9).unit("s").doc("time of the NaN")};
   }
   Input<JointEffort> in{this, "in", "efforts"};
   Output<JointEffort> out{this, "out", "efforts, or a NaN after `at`"};
@@ -71,11 +71,11 @@ class NanInjector final : public Component {
  protected:
   void on_configure(const Params& p) override { at_ns_ = std::llround(p.real("at") * 1e9); }
   UpdateStatus update(const Tick& tick) noexcept override {
-    if (!in.has_value()) return UpdateStatus::ok;
+    if (!in.has_value()) return UpdateStatus::kOk;
     out.value() = in.value();
     if (tick.time_ns >= at_ns_) out.value().tau[3] = std::nan("");
     out.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 
  private:
@@ -106,8 +106,8 @@ TEST_CASE("operational-space inverse dynamics reaches the goal; the null space k
   const Model m = load_model_file(kConfigs + "/models/panda/panda.urdf");
   Data d(m);
   OperationalSpace os;
-  operational_space(m, d, r.final_q, JointVector::Zero(7), m.frame_id("flange"),
-                    TaskSpace::kPose, os);
+  operational_space(m, d, r.final_q, JointVector::Zero(7), m.frame_id("flange"), TaskSpace::kPose,
+                    os);
   const JointVector null_error =
       (JointMatrix::Identity(7, 7) - os.Jbar * os.J) * (ready() - r.final_q);
   MESSAGE("null-space posture error at the end: " << null_error.norm());

@@ -1,4 +1,4 @@
-# The seed 004 sec. 6 experiments on the RRP robot: the configs/rrp/ graphs,
+# The RRP course report's sec. 6 experiments on the RRP robot: the configs/rrp/ graphs,
 # loaded and run as `ganglion run --deterministic` runs them, in MuJoCo.
 if(NOT TARGET ganglion_mujoco)
   return()

@@ -1,5 +1,5 @@
-// Seed 004 sec. 6.2 on the RRP robot in MuJoCo: joint-space inverse dynamics
-// (configs/rrp/inverse_dynamics.yaml) through the seed's via points.
+// The RRP course report, sec. 6.2, on the RRP robot in MuJoCo: joint-space inverse dynamics
+// (configs/rrp/inverse_dynamics.yaml) through the report's via points.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -35,8 +35,8 @@ TEST_CASE("6.2 computed torque tracks the via-point reference") {
   CHECK(run.count_status(3) == 0);
   CHECK(run.count_status(1) == 0);  // never saturated
 
-  // The reference passes the seed's via points at the seed's times.
-  for (const ViaPoint& v : seed_via_points()) {
+  // The reference passes the report's via points at the report's times.
+  for (const ViaPoint& v : report_via_points()) {
     const auto k = static_cast<std::size_t>(std::lround(v.t / kH));
     CAPTURE(v.t);
     CHECK(max_abs_diff(run.joint_refs[k].q, v.q) < 1e-12);
@@ -63,5 +63,5 @@ TEST_CASE("6.2 computed torque tracks the via-point reference") {
   }
   CHECK(max_error.maxCoeff() < 1e-3);
   // At the last via point the arm comes to rest on it.
-  CHECK(max_abs_diff(run.states.back().q, seed_via_points().back().q) < 1e-6);
+  CHECK(max_abs_diff(run.states.back().q, report_via_points().back().q) < 1e-6);
 }

@@ -1,4 +1,4 @@
-// Seed 004 secs. 6.4 and 6.5 on the RRP robot in MuJoCo: operational-space
+// The RRP course report, secs. 6.4 and 6.5, on the RRP robot in MuJoCo: operational-space
 // PD + gravity to the pose of q_d = (pi/3, -pi/2, -0.1)
 // (configs/rrp/opspace_pd_gravity.yaml), and operational-space inverse
 // dynamics along the Cartesian path through the tool positions of sec. 6.2's
@@ -69,8 +69,8 @@ TEST_CASE("6.5 operational-space inverse dynamics follows the path and reaches i
   CHECK(run.count_status(3) == 0);
   CHECK(run.count_status(1) == 0);  // never saturated
 
-  // The path visits the tool positions of the seed's joint-space via points.
-  for (const ViaPoint& v : seed_via_points()) {
+  // The path visits the tool positions of the report's joint-space via points.
+  for (const ViaPoint& v : report_via_points()) {
     const auto k = static_cast<std::size_t>(std::lround(v.t / kH));
     CAPTURE(v.t);
     CHECK((run.task_refs[k].pose.position - tool_pose(v.q).translation()).norm() < 1e-12);
@@ -86,7 +86,7 @@ TEST_CASE("6.5 operational-space inverse dynamics follows the path and reaches i
     max_error =
         std::max(max_error, (run.task_refs[k].pose.position - run.poses[k].position).norm());
   }
-  const Eigen::Vector3d goal = tool_pose(seed_via_points().back().q).translation();
+  const Eigen::Vector3d goal = tool_pose(report_via_points().back().q).translation();
   const double final_error = (run.poses.back().position - goal).norm();
   MESSAGE("max tracking error " << max_error << " m, final position error " << final_error << " m");
   CHECK(max_error < 1e-3);

@@ -1,7 +1,7 @@
-// Seed 004 sec. 6.1 on the RRP robot in MuJoCo: joint PD with gravity
+// The RRP course report, sec. 6.1, on the RRP robot in MuJoCo: joint PD with gravity
 // compensation (configs/rrp/pd_gravity.yaml), without it (pd_no_gravity.yaml)
 // and with the constant g(q_d) (pd_gravity_desired.yaml), each from rest at
-// q = 0 to the seed's q_d = (pi/4, -pi/6, -0.3).
+// q = 0 to the report's q_d = (pi/4, -pi/6, -0.3).
 #include <doctest/doctest.h>
 
 #include "robotics/dynamics/rnea.hpp"
@@ -53,22 +53,22 @@ TEST_CASE("6.1 PD + gravity compensation converges to q_d") {
   const ConfigRun run = run_rrp_config("pd_gravity", kDuration, false);
   check_healthy(run);
   const JointState& last = run.states.back();
-  const double error = max_abs_diff(last.q, seed_q_d());
+  const double error = max_abs_diff(last.q, report_q_d());
   MESSAGE("final |q_d - q|_inf = " << error
                                    << ", |qdot|_inf = " << last.qdot.cwiseAbs().maxCoeff());
   CHECK(error < 1e-3);
   CHECK(last.qdot.cwiseAbs().maxCoeff() < 1e-3);
-  // The reference is the seed's q_d from the first tick on.
-  CHECK(max_abs_diff(run.joint_refs.front().q, seed_q_d()) < 1e-15);
+  // The reference is the report's q_d from the first tick on.
+  CHECK(max_abs_diff(run.joint_refs.front().q, report_q_d()) < 1e-15);
 }
 
 TEST_CASE("6.1 PD without gravity settles with the error the model predicts") {
   const ConfigRun run = run_rrp_config("pd_no_gravity", kDuration, false);
   check_healthy(run);
-  const JointVector q_eq = no_gravity_equilibrium(seed_q_d(), seed_kp_6_1());
+  const JointVector q_eq = no_gravity_equilibrium(report_q_d(), report_kp_6_1());
   const JointState& last = run.states.back();
-  const JointVector error = seed_q_d() - last.q;
-  const JointVector predicted = seed_q_d() - q_eq;  // = Kp^-1 g(q_eq)
+  const JointVector error = report_q_d() - last.q;
+  const JointVector predicted = report_q_d() - q_eq;  // = Kp^-1 g(q_eq)
   MESSAGE("steady-state error " << error.transpose() << ", predicted " << predicted.transpose()
                                 << ", difference " << max_abs_diff(error, predicted));
   // The offset is real (joint 1 carries ~25 N*m of gravity, 0.1 rad at 250
@@ -89,7 +89,7 @@ TEST_CASE("6.1 PD with constant g(q_d) converges to q_d") {
   const ConfigRun run = run_rrp_config("pd_gravity_desired", kDuration, false);
   check_healthy(run);
   const JointState& last = run.states.back();
-  const double error = max_abs_diff(last.q, seed_q_d());
+  const double error = max_abs_diff(last.q, report_q_d());
   MESSAGE("final |q_d - q|_inf = " << error);
   CHECK(error < 1e-3);
   CHECK(last.qdot.cwiseAbs().maxCoeff() < 1e-3);
@@ -97,10 +97,10 @@ TEST_CASE("6.1 PD with constant g(q_d) converges to q_d") {
   // outputs exactly g(q_d), the effort that holds the arm there.
   const Model& model = rrp_model();
   Data data(model);
-  const JointVector g_d = gravity(model, data, seed_q_d());
+  const JointVector g_d = gravity(model, data, report_q_d());
   CHECK(max_abs_diff(run.requested.back().tau, g_d) < 1e-6);
   CHECK(max_abs_diff(run.requested.front().tau,
-                     seed_kp_6_1().cwiseProduct(seed_q_d()) + g_d) < 1e-9);  // from q = 0
+                     report_kp_6_1().cwiseProduct(report_q_d()) + g_d) < 1e-9);  // from q = 0
 }
 
 TEST_CASE("6.1 PD + gravity lags a moving q_d and settles when it stops (figure 8)") {
@@ -118,7 +118,7 @@ TEST_CASE("6.1 PD + gravity lags a moving q_d and settles when it stops (figure 
   for (std::size_t k = 0; k < run.states.size(); ++k) {
     max_error = max_error.cwiseMax((run.joint_refs[k].q - run.states[k].q).cwiseAbs());
   }
-  const double final_error = max_abs_diff(run.states.back().q, seed_via_points().back().q);
+  const double final_error = max_abs_diff(run.states.back().q, report_via_points().back().q);
   MESSAGE("max tracking error " << max_error.transpose() << ", final error " << final_error);
   CHECK(max_error[0] > 1e-2);
   CHECK(max_error[0] < 1e-1);

@@ -53,21 +53,21 @@ inline JointVector q3(double a, double b, double c) {
   return q;
 }
 
-/// Seed 004 sec. 6.1's set-point and gains (N*m/rad or N/m).
-inline JointVector seed_q_d() {
+/// The RRP course report's sec. 6.1 set-point and gains (N*m/rad or N/m).
+inline JointVector report_q_d() {
   return q3(kPi / 4, -kPi / 6, -0.3);
 }
-inline JointVector seed_kp_6_1() {
+inline JointVector report_kp_6_1() {
   return q3(250, 240, 200);
 }
 
-/// Seed 004 sec. 6.2's via points, read column by column from its
+/// The RRP course report's sec. 6.2 via points, read column by column from its
 /// transposed table: time k of the top row with the k-th entry of each q row.
 struct ViaPoint {
   double t;       ///< arrival time, s
   JointVector q;  ///< (3), rad, rad, m
 };
-inline std::vector<ViaPoint> seed_via_points() {
+inline std::vector<ViaPoint> report_via_points() {
   return {{0.0, q3(kPi / 4, -kPi / 6, 0.1)},
           {1.5, q3(kPi / 2, kPi / 4, -0.3)},
           {3.0, q3(kPi / 6, -kPi / 3, 0.1)},

@@ -21,7 +21,6 @@ using ganglion::components::Limits;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // U(q) = - sum m_i g^T p_Ci from forward kinematics; g = dU/dq by central differences.
 JointVector gravity_from_energy(const Model& m, const JointVector& q) {
@@ -129,7 +128,7 @@ TEST_CASE("limits: NaN, Inf and a wrong size trip into the hold and report why")
     r.step(bad.command, s1);
     CHECK(r.c().tripped());
     CHECK(std::strcmp(r.c().trip_reason(), bad.reason) == 0);
-    CHECK(r.c().Component::state() == State::active);  // not `error`: it keeps publishing
+    CHECK(r.c().Component::state() == State::kActive);  // not `error`: it keeps publishing
     CHECK(r.status() == static_cast<std::int64_t>(ActuatorStatus::kTripped));
     CHECK(test::max_abs_diff(r.out(), gravity_from_energy(r.model, s1.q) - 4.0 * s1.qdot) < 1e-6);
     // Good commands do not clear it; the hold pulls back to q_trip.

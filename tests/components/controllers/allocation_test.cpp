@@ -41,7 +41,7 @@ class StateWave final : public Component {
       s.qdot[i] = 0.05 * 2.0 * M_PI * std::cos(ph);
     }
     out.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -62,7 +62,7 @@ class JointWave final : public Component {
       r.qddot[i] = -0.1 * std::sin(t);
     }
     out.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -84,7 +84,7 @@ class CartesianWave final : public Component {
     r.linear_accel = 0.02 * Eigen::Vector3d(-std::sin(t), -std::cos(t), 0.0);
     r.angular_accel = Eigen::Vector3d(0.0, 0.0, -0.1 * std::sin(t));
     out.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 

@@ -1,7 +1,7 @@
 // The laws in closed loop with a rigid-body plant equal to their model
 // (ABA, semi-implicit Euler at 1 kHz, in a DeterministicExecutor graph):
 // PD + g on the RRP robot reaches q_d, without g it settles where
-// Kp (q_d - q) = g(q) (seed 004 sec. 6.1), computed torque reaches a Panda
+// Kp (q_d - q) = g(q) (the RRP course report, sec. 6.1), computed torque reaches a Panda
 // set-point, and operational-space inverse dynamics brings the Panda's flange
 // to a goal pose with a null-space posture.
 #include <doctest/doctest.h>
@@ -36,7 +36,7 @@ class RigidBodyPlant final : public Component {
  protected:
   UpdateStatus update(const Tick&) noexcept override {
     state.write(now);
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
   void advance(const Tick& tick) noexcept override {
     if (!effort.has_value()) return;
@@ -56,7 +56,7 @@ class Constant final : public Component {
  protected:
   UpdateStatus update(const Tick&) noexcept override {
     out.write(value);
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 
@@ -98,7 +98,7 @@ TEST_CASE("closed loop: PD + g on the RRP robot reaches q_d; without g it settle
   Data d(m);
   JointCommand r(3);
   r.q << M_PI / 4, -M_PI / 6, 0.1;
-  const Eigen::Vector3d kp(250, 240, 200), kd(25, 10, 21);  // seed 004 sec. 6.1
+  const Eigen::Vector3d kp(250, 240, 200), kd(25, 10, 21);  // the RRP course report, sec. 6.1
   Params p;
   p.set("kp", std::vector<double>{250, 240, 200});
   p.set("kd", std::vector<double>{25, 10, 21});

@@ -16,7 +16,7 @@
 namespace ganglion::test {
 
 /// The models every joint-space law is checked on: 7-DoF Panda (URDF) and
-/// seed 004's RRP robot (DH table).
+/// the RRP course report's robot (DH table).
 inline const std::vector<std::string>& controller_model_files() {
   static const std::vector<std::string> files{"panda/panda.urdf", "rrp/rrp_dh.yaml"};
   return files;

@@ -17,7 +17,8 @@ using ganglion::components::OpspacePdGravity;
 
 namespace {
 
-const std::vector<double> kKp{1700, 3000, 1600, 100, 50, 40};  // seed 004 sec. 6.4, rz/ry raised
+// kKp: the RRP course report, sec. 6.4, with rz/ry raised.
+const std::vector<double> kKp{1700, 3000, 1600, 100, 50, 40};
 const std::vector<double> kKd{150, 180, 160, 19, 5, 8};
 
 struct Setup {

@@ -1,4 +1,4 @@
-// controllers.pd_gravity: the three gravity terms of seed 004 sec. 6.1 against
+// controllers.pd_gravity: the three gravity terms of the RRP course report, sec. 6.1, against
 // hand formulas, with g(q) from the potential energy (finite differences of
 // forward kinematics, no RNEA), on the Panda and the RRP robot.
 #include <doctest/doctest.h>
@@ -73,7 +73,7 @@ TEST_CASE("pd_gravity: 'desired' keeps g(q_d) constant for a set-point while q m
   const Model m = test::load_model(file);
   Params p;
   p.set("model", test::model_path(file));
-  p.set("kp", std::vector<double>{250, 240, 200});  // seed 004 sec. 6.1
+  p.set("kp", std::vector<double>{250, 240, 200});  // the RRP course report, sec. 6.1
   p.set("kd", std::vector<double>{25, 10, 21});
   p.set("gravity", std::string("desired"));
   test::Rig<PdGravity> rig(p);
@@ -81,7 +81,7 @@ TEST_CASE("pd_gravity: 'desired' keeps g(q_d) constant for a set-point while q m
   auto ref = rig.feed<JointCommand>("reference");
   rig.start();
   JointCommand r(3);
-  r.q << M_PI / 4, -M_PI / 6, 0.1;  // seed 004's q_d, with q3 inside our model's [0, 0.3] m
+  r.q << M_PI / 4, -M_PI / 6, 0.1;  // the report's q_d, with q3 inside our model's [0, 0.3] m
   const JointVector g_qd = test::gravity_from_energy(m, r.q);
   auto gen = test::rng(7);
   for (int k = 0; k < 20; ++k) {

@@ -19,8 +19,8 @@ namespace {
 
 const double kPi = M_PI;
 
-/// Seed 004 section 6.2: the RRP robot's via points (rows: t = 0, 1.5, 3, 5 s).
-std::vector<double> seed_004_waypoints() {
+/// The RRP course report, section 6.2: the RRP robot's via points (rows: t = 0, 1.5, 3, 5 s).
+std::vector<double> report_waypoints() {
   return {kPi / 4, -kPi / 6, 0.1,   //
           kPi / 2, kPi / 4,  -0.3,  //
           kPi / 6, -kPi / 3, 0.1,   //
@@ -101,15 +101,15 @@ void check_limits(const JointTrajectory& jt, const std::vector<double>& vmax,
 
 }  // namespace
 
-TEST_CASE("quintic through seed 004's via points: hit at their times, at rest there, C2") {
+TEST_CASE("quintic through the RRP course report's via points: hit at their times, at rest, C2") {
   Params p;
   p.set("profile", std::string("quintic"))
       .set("joints", std::int64_t{3})
-      .set("waypoints", seed_004_waypoints())
+      .set("waypoints", report_waypoints())
       .set("times", std::vector<double>{0, 1.5, 3, 5});
   Rig rig(p);
   const JointTrajectory& jt = *rig.jt;
-  const auto wp = seed_004_waypoints();
+  const auto wp = report_waypoints();
   for (int k = 0; k < 4; ++k) {
     const JointCommand c = at(jt, jt.waypoint_time(k));
     for (int j = 0; j < 3; ++j) {
@@ -159,11 +159,11 @@ TEST_CASE("cubic spline: hits the waypoints, C2 at via points, rest at both ends
   Params p;
   p.set("profile", std::string("cubic_spline"))
       .set("joints", std::int64_t{3})
-      .set("waypoints", seed_004_waypoints())
+      .set("waypoints", report_waypoints())
       .set("times", std::vector<double>{0, 1.5, 3, 5});
   Rig rig(p);
   const JointTrajectory& jt = *rig.jt;
-  const auto wp = seed_004_waypoints();
+  const auto wp = report_waypoints();
   for (int k = 0; k < 4; ++k) {
     const JointCommand c = at(jt, jt.waypoint_time(k));
     for (int j = 0; j < 3; ++j)

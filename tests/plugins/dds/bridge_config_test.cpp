@@ -131,7 +131,7 @@ class DoubleSource final : public Component {
   Output<double> out{this, "out", "a number"};
 
  protected:
-  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
 };
 }  // namespace
 

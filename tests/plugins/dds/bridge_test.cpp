@@ -174,9 +174,9 @@ TEST_CASE("out-of-range, NaN and wrongly sized setpoints are refused, counted, n
   const InboundCounters& c = run.bridge->inbound(0);
   CHECK(c.accepted.load() == 0);
   CHECK(c.rejected.load() == 5);
-  CHECK(c.by_reason[static_cast<int>(Rejection::position_limit)].load() == 2);
-  CHECK(c.by_reason[static_cast<int>(Rejection::non_finite)].load() == 2);
-  CHECK(c.by_reason[static_cast<int>(Rejection::dimension)].load() == 1);
+  CHECK(c.by_reason[static_cast<int>(Rejection::kPositionLimit)].load() == 2);
+  CHECK(c.by_reason[static_cast<int>(Rejection::kNonFinite)].load() == 2);
+  CHECK(c.by_reason[static_cast<int>(Rejection::kDimension)].load() == 1);
   CHECK_FALSE(run.plant.pd->reference.has_value());
   CHECK(run.q0() == 0.0);  // never moved: the controller held its first position
   const auto lines = run.bridge->report();
@@ -209,7 +209,7 @@ TEST_CASE("with no peer at all the graph runs undisturbed and status is publishe
   CHECK(run.exec->stop_reason() == "");
   const GroupStatistics& g = *run.exec->statistics()[0];
   CHECK(g.ticks.load() >= 900);
-  for (const Component* c : run.plant.graph.components()) CHECK(c->state() == State::inactive);
+  for (const Component* c : run.plant.graph.components()) CHECK(c->state() == State::kInactive);
   // Every tick's state went out (nobody listening does not block a writer),
   // the effort at most 100 per second.
   CHECK(run.bridge->published(0) == run.plant.plant->state.writes());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "robotics/math/constants.hpp"
 #include "messages.hpp"
 #include "support/alloc_counter.hpp"
 
@@ -15,7 +16,6 @@ using ganglion::test::AllocationGuard;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A received JointState_ over caller-owned arrays.
 struct Received {
@@ -101,7 +101,7 @@ TEST_CASE("a JointEffort goes out as efforts only, and decodes back") {
   CHECK(m.velocity._length == 0u);
   REQUIRE(m.effort._length == 2u);
   JointEffort back;
-  CHECK(decode<JointEffort>(m, bounds(2), back) == Rejection::none);
+  CHECK(decode<JointEffort>(m, bounds(2), back) == Rejection::kNone);
   CHECK(back.tau == e.tau);
 }
 
@@ -117,35 +117,35 @@ TEST_CASE("an inbound joint command is accepted within limits and refused otherw
   Received ok{{0.5, -0.5}, {}, {}, {}, {}, {}};
 
   SUBCASE("non-finite entries") {
-    CHECK(refused({{kNaN, 0.0}, {}, {}, {}, {}, {}}, b) == Rejection::non_finite);
-    CHECK(refused({{0.0, 0.0}, {0.0, kInf}, {}, {}, {}, {}}, b) == Rejection::non_finite);
-    CHECK(refused({{0.0, 0.0}, {}, {kNaN, 0.0}, {}, {}, {}}, b) == Rejection::non_finite);
+    CHECK(refused({{kNaN, 0.0}, {}, {}, {}, {}, {}}, b) == Rejection::kNonFinite);
+    CHECK(refused({{0.0, 0.0}, {0.0, kInf}, {}, {}, {}, {}}, b) == Rejection::kNonFinite);
+    CHECK(refused({{0.0, 0.0}, {}, {kNaN, 0.0}, {}, {}, {}}, b) == Rejection::kNonFinite);
   }
   SUBCASE("dimensions") {
-    CHECK(refused({{0.5}, {}, {}, {}, {}, {}}, b) == Rejection::dimension);
-    CHECK(refused({{0.5, 0.1, 0.2}, {}, {}, {}, {}, {}}, b) == Rejection::dimension);
-    CHECK(refused({{}, {0.0, 0.0}, {}, {}, {}, {}}, b) == Rejection::dimension);  // no positions
-    CHECK(refused({{0.5, 0.1}, {0.0}, {}, {}, {}, {}}, b) == Rejection::dimension);
-    CHECK(refused({{0.5, 0.1}, {}, {}, {"a"}, {}, {}}, b) == Rejection::dimension);
+    CHECK(refused({{0.5}, {}, {}, {}, {}, {}}, b) == Rejection::kDimension);
+    CHECK(refused({{0.5, 0.1, 0.2}, {}, {}, {}, {}, {}}, b) == Rejection::kDimension);
+    CHECK(refused({{}, {0.0, 0.0}, {}, {}, {}, {}}, b) == Rejection::kDimension);  // no positions
+    CHECK(refused({{0.5, 0.1}, {0.0}, {}, {}, {}, {}}, b) == Rejection::kDimension);
+    CHECK(refused({{0.5, 0.1}, {}, {}, {"a"}, {}, {}}, b) == Rejection::kDimension);
     // A wrong size is reported even when a value is also NaN.
-    CHECK(refused({{kNaN}, {}, {}, {}, {}, {}}, b) == Rejection::dimension);
+    CHECK(refused({{kNaN}, {}, {}, {}, {}, {}}, b) == Rejection::kDimension);
   }
   SUBCASE("limits, including just outside") {
-    CHECK(refused({{1.0 + 1e-12, 0.0}, {}, {}, {}, {}, {}}, b) == Rejection::position_limit);
-    CHECK(refused({{0.0, -1.5}, {}, {}, {}, {}, {}}, b) == Rejection::position_limit);
-    CHECK(refused({{0.0, 0.0}, {0.0, -2.1}, {}, {}, {}, {}}, b) == Rejection::velocity_limit);
-    CHECK(refused({{0.0, 0.0}, {}, {10.5, 0.0}, {}, {}, {}}, b) == Rejection::effort_limit);
+    CHECK(refused({{1.0 + 1e-12, 0.0}, {}, {}, {}, {}, {}}, b) == Rejection::kPositionLimit);
+    CHECK(refused({{0.0, -1.5}, {}, {}, {}, {}, {}}, b) == Rejection::kPositionLimit);
+    CHECK(refused({{0.0, 0.0}, {0.0, -2.1}, {}, {}, {}, {}}, b) == Rejection::kVelocityLimit);
+    CHECK(refused({{0.0, 0.0}, {}, {10.5, 0.0}, {}, {}, {}}, b) == Rejection::kEffortLimit);
   }
   SUBCASE("names must be the configured ones, in order") {
     JointBounds named = b;
     named.names = {"a", "b"};
-    CHECK(refused({{0.5, 0.5}, {}, {}, {"b", "a"}, {}, {}}, named) == Rejection::names);
+    CHECK(refused({{0.5, 0.5}, {}, {}, {"b", "a"}, {}, {}}, named) == Rejection::kNames);
     Received r{{0.5, -0.5}, {}, {}, {"a", "b"}, {}, {}};
-    CHECK(decode<JointCommand>(r.get(), named, out) == Rejection::none);
+    CHECK(decode<JointCommand>(r.get(), named, out) == Rejection::kNone);
   }
   SUBCASE("accepted: limits inclusive, missing velocity and effort are zero") {
     Received edge{{1.0, -1.0}, {}, {-10.0, 10.0}, {}, {}, {}};
-    CHECK(decode<JointCommand>(edge.get(), b, out) == Rejection::none);
+    CHECK(decode<JointCommand>(edge.get(), b, out) == Rejection::kNone);
     CHECK(out.q[0] == 1.0);
     CHECK(out.q[1] == -1.0);
     CHECK(out.qdot.size() == 2);
@@ -155,7 +155,7 @@ TEST_CASE("an inbound joint command is accepted within limits and refused otherw
     AllocationGuard guard;
     const Rejection r = decode<JointCommand>(ok.get(), b, out);
     const auto allocations = guard.count();
-    CHECK(r == Rejection::none);
+    CHECK(r == Rejection::kNone);
     if (allocation_counting_available()) CHECK(allocations == 0);
     CHECK(out.q[0] == 0.5);
   }
@@ -171,7 +171,7 @@ TEST_CASE("a JointState round-trips through its message") {
   }
   JointBounds b = bounds(7);
   JointState back;
-  REQUIRE(decode<JointState>(out.fill(s, 5), b, back) == Rejection::none);
+  REQUIRE(decode<JointState>(out.fill(s, 5), b, back) == Rejection::kNone);
   CHECK(back.q == s.q);
   CHECK(back.qdot == s.qdot);
   CHECK(back.effort == s.effort);
@@ -182,21 +182,21 @@ TEST_CASE("spatial messages: finite entries, unit quaternion") {
   m.pose.position = {1, 2, 3};
   m.pose.orientation = {0, 0, std::sin(0.5), std::cos(0.5)};
   Pose p;
-  CHECK(decode(m, p) == Rejection::none);
+  CHECK(decode(m, p) == Rejection::kNone);
   CHECK(p.position.z() == 3.0);
   CHECK(p.orientation.z() == doctest::Approx(std::sin(0.5)));
   m.pose.orientation = {0, 0, 0, 1.01};
-  CHECK(decode(m, p) == Rejection::not_unit);
+  CHECK(decode(m, p) == Rejection::kNotUnit);
   m.pose.orientation = {0, 0, 0, 1.0};
   m.pose.position.x = kNaN;
-  CHECK(decode(m, p) == Rejection::non_finite);
+  CHECK(decode(m, p) == Rejection::kNonFinite);
 
   geometry_msgs_msg_dds__WrenchStamped_ w{};
   w.wrench.torque.y = kInf;
   Wrench wr;
-  CHECK(decode(w, wr) == Rejection::non_finite);
+  CHECK(decode(w, wr) == Rejection::kNonFinite);
   w.wrench.torque.y = 4;
-  CHECK(decode(w, wr) == Rejection::none);
+  CHECK(decode(w, wr) == Rejection::kNone);
   CHECK(wr.torque.y() == 4.0);
 
   OutboundMessage<Twist> out({}, "tool");
@@ -204,7 +204,7 @@ TEST_CASE("spatial messages: finite entries, unit quaternion") {
   t.linear = {1, 2, 3};
   t.angular = {4, 5, 6};
   Twist back;
-  CHECK(decode(out.fill(t, 0), back) == Rejection::none);
+  CHECK(decode(out.fill(t, 0), back) == Rejection::kNone);
   CHECK(back.linear == t.linear);
   CHECK(back.angular == t.angular);
 }

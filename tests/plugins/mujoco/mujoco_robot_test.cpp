@@ -163,7 +163,7 @@ TEST_CASE("a group period other than timestep * substeps faults on the first tic
   CHECK(status.faulted);
   CHECK(status.fault ==
         "robot: tick period 1000000 ns differs from timestep * substeps = 2000000 ns");
-  CHECK(g->robot->Component::state() == State::error);
+  CHECK(g->robot->Component::state() == State::kError);
   CHECK(g->robot->data()->time == 0.0);  // never stepped
 }
 
@@ -223,7 +223,7 @@ TEST_CASE("a NaN effort faults and is never applied") {
   exec.stop();
   CHECK(status.faulted);
   CHECK(status.fault == "robot: effort is not finite");
-  CHECK(g->robot->Component::state() == State::error);
+  CHECK(g->robot->Component::state() == State::kError);
   // Ticks 0..4 stepped; tick 5 faulted before applying anything.
   CHECK(g->robot->data()->time == doctest::Approx(0.005).epsilon(1e-12));
   for (int i = 0; i < 3; ++i) {

@@ -51,7 +51,7 @@ class EffortSource final : public Component {
     }
     if (tick.index >= nan_at && n > 0) e.tau[0] = std::numeric_limits<double>::quiet_NaN();
     effort.commit();
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 };
 

@@ -13,11 +13,13 @@ target_compile_definitions(robotics_dynamics_test PRIVATE
   GANGLION_MODELS_DIR="${GANGLION_MODELS_DIR}")
 
 # MuJoCo 2.2 is a test oracle only: it loads the MJCF twins of the shipped URDFs.
-find_package(mujoco REQUIRED)
-ganglion_add_test(NAME robotics_dynamics_mujoco_test
-  SOURCES mujoco_oracle_test.cpp
-  LIBS ganglion::robotics mujoco::mujoco
-  LABELS robotics)
-target_include_directories(robotics_dynamics_mujoco_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_compile_definitions(robotics_dynamics_mujoco_test PRIVATE
-  GANGLION_MODELS_DIR="${GANGLION_MODELS_DIR}")
+if(GANGLION_WITH_MUJOCO)
+  find_package(mujoco REQUIRED)
+  ganglion_add_test(NAME robotics_dynamics_mujoco_test
+    SOURCES mujoco_oracle_test.cpp
+    LIBS ganglion::robotics mujoco::mujoco
+    LABELS robotics)
+  target_include_directories(robotics_dynamics_mujoco_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_definitions(robotics_dynamics_mujoco_test PRIVATE
+    GANGLION_MODELS_DIR="${GANGLION_MODELS_DIR}")
+endif()

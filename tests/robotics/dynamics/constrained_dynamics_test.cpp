@@ -1,4 +1,5 @@
-// Constrained dynamics with Lagrange multipliers against seed 003's examples:
+// Constrained dynamics with Lagrange multipliers against the examples of
+// Murray, Li, Sastry 1994, sec. 6.1:
 // the pendulum as a particle constrained to a circle (rod tension
 // m v^2 / l + m g cos(theta), and the pendulum's own equation), and the
 // vertical rolling disk (nonholonomic: thetaddot = tau_theta / I_h,
@@ -34,7 +35,7 @@ ganglion::Inertia point_mass(double m) {
 
 }  // namespace
 
-TEST_CASE("Pendulum as a particle on a circle: rod tension and the pendulum equation (seed 003)") {
+TEST_CASE("Pendulum as a particle on a circle (Murray, Li, Sastry 1994): rod tension, equation") {
   // The particle moves in the vertical x-z plane on two prismatic joints; the
   // rod is the holonomic constraint x^2 + z^2 = l^2, in Pfaffian form
   // A = [x z], Adot qdot = xdot^2 + zdot^2. The constraint force -A^T lambda
@@ -77,7 +78,7 @@ TEST_CASE("Pendulum as a particle on a circle: rod tension and the pendulum equa
   }
 }
 
-TEST_CASE("Rolling disk (seed 003): nonholonomic constraints and its closed-form accelerations") {
+TEST_CASE("Rolling disk (Murray, Li, Sastry 1994): nonholonomic, closed-form accelerations") {
   // q = (x, y, theta heading, phi spin); rolling without slipping:
   //   xdot = r cos(theta) phidot,  ydot = r sin(theta) phidot
   //   A = [1 0 0 -r cos(theta); 0 1 0 -r sin(theta)],

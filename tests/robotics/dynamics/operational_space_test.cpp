@@ -1,4 +1,4 @@
-// Operational-space dynamics (seed 000): Lambda inverts J M^-1 J^T, J M^-1 P =
+// Operational-space dynamics (Khatib 1987): Lambda inverts J M^-1 J^T, J M^-1 P =
 // 0, the task-space inverse-dynamics torque J^T (Lambda xddot_d + eta) gives
 // xddot_d through ABA whatever null-space torque P tau_0 is added (Panda, 6-D
 // pose task: redundant; RRP, 3-D position task: non-redundant, P = 0), the

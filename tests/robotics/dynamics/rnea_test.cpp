@@ -1,8 +1,8 @@
-// RNEA against the seed 002 closed form of the planar 2R arm and seed 004's
-// RRP model (with CRBA's B), the Euler-Lagrange
+// RNEA against the textbook closed form of the planar 2R arm (Siciliano et al.
+// 2009, sec. 7.3.2) and the RRP course report's RRP model (with CRBA's B), the Euler-Lagrange
 // equations by finite differences of an energy computed from kinematic
 // Jacobians (every shipped model and a mixed tree), KDL's ChainIdSolver_RNE on
-// the Panda (1e-9), the seed's Newton-Euler identities,
+// the Panda (1e-9), the report's Newton-Euler identities (its sec. 4),
 // external wrenches against KDL, and zero allocation.
 #include <doctest/doctest.h>
 
@@ -20,7 +20,7 @@
 using ganglion::JointVector;
 using ganglion::test::max_abs_diff;
 
-TEST_CASE("RNEA equals the closed-form dynamics of the planar 2R arm (seed 002)") {
+TEST_CASE("RNEA equals the closed-form dynamics of the planar 2R arm (Siciliano et al. 2009)") {
   // Derived from L = T - U for two links rotating about parallel z axes, com at
   // distance lc_i along link i, Izz_i about the com, gravity g0 along -y (in the plane):
   //   M11 = I1 + I2 + m1 lc1^2 + m2 (l1^2 + lc2^2 + 2 l1 lc2 c2)
@@ -56,7 +56,7 @@ TEST_CASE("RNEA equals the closed-form dynamics of the planar 2R arm (seed 002)"
   }
 }
 
-TEST_CASE("RNEA and CRBA equal the RRP robot's closed-form B(q), C(q, qdot), g(q) (seed 004)") {
+TEST_CASE("RNEA and CRBA equal the RRP course report's closed-form B(q), C(q, qdot), g(q)") {
   // Derived for configs/models/rrp (README there): joints 1 and 2 rotate about
   // parallel horizontal axes (base -y), so the arm moves in the vertical x-z
   // plane with theta measured up from base x; the prismatic joint 3 slides

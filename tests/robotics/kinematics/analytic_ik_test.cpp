@@ -53,7 +53,7 @@ TEST_CASE("analytic 2R IK: both branches reach the tip; one is the original q") 
   CHECK(std::abs(sol[1]) < 1e-12);
 }
 
-TEST_CASE("analytic RRP IK (seed 004 sec. 1.3) round trip through the DH model") {
+TEST_CASE("analytic RRP IK (the RRP course report, sec. 1.3) round trip through the DH model") {
   const ganglion::Model m = ganglion::load_dh_file(model_path("rrp/rrp_dh.yaml"));
   ganglion::Data d(m);
   const int tool = m.frame_id("tool");

@@ -1,6 +1,6 @@
 // Geometric Jacobians against KDL (Panda, 1e-12), central finite differences
 // of forward kinematics (every shipped model, world and local, points off the
-// frame origin), seed 004's closed form for the RRP, and zero allocation.
+// frame origin), the RRP course report's closed form for the RRP, and zero allocation.
 #include <doctest/doctest.h>
 
 #include <kdl/chainjnttojacsolver.hpp>
@@ -86,7 +86,7 @@ TEST_CASE("Jacobians equal finite differences on every shipped model, world and 
   }
 }
 
-TEST_CASE("RRP Jacobian equals seed 004's closed form (sec. 1.4)") {
+TEST_CASE("RRP Jacobian equals the RRP course report's closed form (sec. 1.4)") {
   const ganglion::Model m = ganglion::test::load_model("rrp/rrp_dh.yaml");
   ganglion::Data d(m);
   const double a1 = 0.5, a2 = 0.4;

@@ -1,5 +1,5 @@
-// DH loader: the published Panda check point, the seed's RRP and 2R closed
-// forms, and error messages.
+// DH loader: the published Panda check point, the RRP course report's RRP and
+// the textbook 2R closed forms, and error messages.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -28,7 +28,7 @@ TEST_CASE("Panda DH: q = 0 flange at (0.088, 0, 0.926), limits and inertias load
   CHECK(m.inertias[6].inertia(0, 2) == doctest::Approx(-0.0011960));
 }
 
-TEST_CASE("RRP DH (seed 004 Table 1) equals the report's closed-form T_e^b") {
+TEST_CASE("RRP DH (the RRP course report's Table 1) equals the report's closed-form T_e^b") {
   const ganglion::Model m = ganglion::load_dh_file(model_path("rrp/rrp_dh.yaml"));
   REQUIRE(m.nq() == 3);
   CHECK(m.joints[2].type == ganglion::JointType::kPrismatic);
@@ -39,7 +39,7 @@ TEST_CASE("RRP DH (seed 004 Table 1) equals the report's closed-form T_e^b") {
     const ganglion::JointVector q = ganglion::test::random_q(m, gen);
     const double c1 = std::cos(q[0]), s1 = std::sin(q[0]), c12 = std::cos(q[0] + q[1]),
                  s12 = std::sin(q[0] + q[1]);
-    // Seed 004 sec. 1.2 (our own product of its four matrices agrees with the printed one).
+    // The report's sec. 1.2 (our own product of its four matrices agrees with the printed one).
     Eigen::Matrix4d T;
     T << c12, -s12, 0, a1 * c1 + a2 * c12,  //
         0, 0, -1, -q[2] - l3,               //

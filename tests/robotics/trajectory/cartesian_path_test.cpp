@@ -11,7 +11,6 @@
 #include "support/test_options.hpp"
 
 using namespace ganglion;
-using namespace ganglion::trajectory;
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "robotics/trajectory/cubic_spline.hpp"
 #include "support/test_options.hpp"
 
-using namespace ganglion::trajectory;
+using namespace ganglion;
 
 namespace {
 

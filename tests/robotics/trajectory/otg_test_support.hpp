@@ -13,7 +13,7 @@
 
 namespace otg_test {
 
-using namespace ganglion::trajectory;
+using namespace ganglion;
 
 // u = (rng() >> 11) * 2^-53, U(a, b) = a + (b - a) u (issue 7's distribution).
 struct Rng {

@@ -1,4 +1,4 @@
-// Cubic and quintic polynomials against the seed-002 boundary systems solved
+// Cubic and quintic polynomials against the boundary systems of Spong et al. 2006 solved
 // independently (dense LU of the absolute-time matrix), and against finite
 // differences of their own position for the derivatives.
 #include <doctest/doctest.h>
@@ -11,7 +11,7 @@
 #include "robotics/trajectory/quintic_polynomial.hpp"
 #include "support/test_options.hpp"
 
-using namespace ganglion::trajectory;
+using namespace ganglion;
 
 namespace {
 
@@ -36,7 +36,7 @@ double eval(const Eigen::VectorXd& a, int k, double t) {
 
 }  // namespace
 
-TEST_CASE("cubic polynomial meets its boundary conditions and matches the seed's 4x4 system") {
+TEST_CASE("cubic polynomial meets its boundary conditions and matches the textbook 4x4 system") {
   std::mt19937_64 rng(ganglion::test::options().seed);
   const auto n = ganglion::test::count_or(2000);
   for (std::uint64_t k = 0; k < n; ++k) {
@@ -64,7 +64,7 @@ TEST_CASE("cubic polynomial meets its boundary conditions and matches the seed's
   }
 }
 
-TEST_CASE("quintic polynomial meets its boundary conditions and matches the seed's 6x6 system") {
+TEST_CASE("quintic polynomial meets its boundary conditions and matches the textbook 6x6 system") {
   std::mt19937_64 rng(ganglion::test::options().seed + 1);
   const auto n = ganglion::test::count_or(2000);
   for (std::uint64_t k = 0; k < n; ++k) {

@@ -10,7 +10,7 @@ class Other final : public ganglion::Component {
 
  protected:
   ganglion::UpdateStatus update(const ganglion::Tick&) noexcept override {
-    return ganglion::UpdateStatus::ok;
+    return ganglion::UpdateStatus::kOk;
   }
 };
 ganglion::PluginDescriptor describe() {

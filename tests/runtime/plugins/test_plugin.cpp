@@ -17,7 +17,7 @@ class Gain final : public Component {
   static constexpr const char* kType = "test.gain";
   static constexpr const char* kDoc = "out = gain * in";
   static std::vector<ParamSpec> param_specs() {
-    return {{"gain", ParamType::real, 1.0, -100.0, 100.0, "", "factor"}};
+    return {param::real("gain", 1.0).range(-100.0, 100.0).doc("factor")};
   }
   Input<double> in{this, "in", "input"};
   Output<double> out{this, "out", "gain * in"};
@@ -26,7 +26,7 @@ class Gain final : public Component {
   void on_configure(const Params& p) override { gain_ = p.real("gain"); }
   UpdateStatus update(const Tick&) noexcept override {
     out.write(gain_ * in.value());
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 
  private:
@@ -43,7 +43,7 @@ class Counter final : public Component {
  protected:
   UpdateStatus update(const Tick&) noexcept override {
     out.write(++n_);
-    return UpdateStatus::ok;
+    return UpdateStatus::kOk;
   }
 
  private:
@@ -58,7 +58,7 @@ class Sink final : public Component {
   Input<double> in{this, "in", "anything"};
 
  protected:
-  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
 };
 
 class BadConfigure final : public Component {
@@ -71,7 +71,7 @@ class BadConfigure final : public Component {
   void on_configure(const Params&) override {
     throw std::runtime_error("no hardware on /dev/ttyX");
   }
-  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::ok; }
+  UpdateStatus update(const Tick&) noexcept override { return UpdateStatus::kOk; }
 };
 
 PluginDescriptor describe() {

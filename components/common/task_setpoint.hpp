@@ -1,12 +1,12 @@
 #pragma once
-/// @file task_inputs.hpp
+/// @file task_setpoint.hpp
 /// What the operational-space controllers share: the `frame` and `task`
 /// parameters, the task-space gains, the pose error and the task set-point
-/// (the CartesianCommand reference, or the pose measured at the first tick
-/// held until a reference arrives).
+/// (the fresh CartesianCommand reference, or a hold of the measured pose).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <string>
 
 #include "robotics/dynamics/operational_space.hpp"
@@ -16,16 +16,16 @@
 
 namespace ganglion::components {
 
-/// Spec of the `frame` parameter.
-ParamSpec frame_param_spec();
+/// Spec of the `frame` parameter (required).
+param::Builder frame_param();
 /// Spec of the `task` parameter ("pose": 6 rows, "position": 3 rows).
-ParamSpec task_param_spec();
+param::Builder task_param();
 
 /// The frame index of the `frame` parameter; throws ConfigError listing
 /// the model's frames if there is none of that name.
-int frame_param(const Params& params, const Model& model);
+int frame_index_param(const Params& params, const Model& model);
 /// The `task` parameter; throws ConfigError unless "pose" or "position".
-TaskSpace task_param(const Params& params);
+TaskSpace task_space_param(const Params& params);
 /// Rows of a task: 6 for kPose, 3 for kPosition.
 inline int task_rows(TaskSpace task) {
   return task == TaskSpace::kPose ? 6 : 3;
@@ -44,17 +44,30 @@ Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Vector3d& p_desired,
                                        const Eigen::Matrix3d& R_desired,
                                        const Eigen::Isometry3d& pose);
 
-/// The task set-point of one tick. Real-time safe.
+/// The task set-point of one tick. Real-time safe after configure().
+///
+/// Each tick read() chooses, as JointSetpoint does in joint space: a reference
+/// that has arrived and is fresh (its stamp at most `timeout` old, or any age
+/// when the timeout is 0); otherwise a hold of the frame's pose measured at
+/// the first such tick, with zero twist and acceleration.
 class TaskSetpoint {
  public:
+  /// `timeout_ns` > 0 makes a reference older than that stale.
+  void configure(std::int64_t timeout_ns) {
+    timeout_ns_ = timeout_ns;
+    reset();
+  }
   /// Forgets the held pose (on activate).
-  void reset() { holding_ = false; }
+  void reset() {
+    holding_ = false;
+    stale_ = false;
+  }
 
-  /// Reads `reference`, or holds `measured` (the frame's pose this tick)
-  /// until one arrives. Returns false after owner.fault() if the reference
-  /// is not finite or its quaternion is far from unit norm (|q| outside
-  /// [0.5, 1.5]); a nearly unit quaternion is normalised.
-  bool read(Component& owner, const Input<CartesianCommand>& reference,
+  /// Reads `reference` at `tick`, or holds `measured` (the frame's pose this
+  /// tick). Returns false after owner.fault() if the reference is not finite
+  /// or its quaternion is far from unit norm (|q| outside [0.5, 1.5]); a
+  /// nearly unit quaternion is normalised.
+  bool read(Component& owner, const Tick& tick, const Input<CartesianCommand>& reference,
             const Eigen::Isometry3d& measured) noexcept;
 
   const Eigen::Vector3d& position() const { return position_; }  ///< p_d (3), m, base
@@ -62,14 +75,19 @@ class TaskSetpoint {
   /// Desired twist (6), (m/s; rad/s), and acceleration (6), (m/s^2; rad/s^2), base axes.
   const Eigen::Matrix<double, 6, 1>& velocity() const { return velocity_; }
   const Eigen::Matrix<double, 6, 1>& acceleration() const { return acceleration_; }
+  /// True while the measured pose is held (no fresh reference).
   bool holding() const { return holding_; }
+  /// True while a reference has arrived but is older than the timeout.
+  bool stale() const { return stale_; }
 
  private:
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d rotation_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix<double, 6, 1> velocity_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> acceleration_ = Eigen::Matrix<double, 6, 1>::Zero();
+  std::int64_t timeout_ns_ = 0;  // reference_timeout, ns (0: never stale)
   bool holding_ = false;
+  bool stale_ = false;
 };
 
 }  // namespace ganglion::components

@@ -1,34 +1,22 @@
-#include "controllers/task_inputs.hpp"
+#include "common/task_setpoint.hpp"
 
 #include <cmath>
 
-#include "controllers/joint_inputs.hpp"
 #include "robotics/math/orientation.hpp"
 #include "runtime/errors.hpp"
 
 namespace ganglion::components {
 
-ParamSpec frame_param_spec() {
-  return {"frame",
-          ParamType::string,
-          std::nullopt,
-          -kInf,
-          kInf,
-          "",
-          "controlled frame of the model (e.g. the Panda's 'flange')"};
+param::Builder frame_param() {
+  return param::string("frame").doc("controlled frame of the model (e.g. the Panda's 'flange')");
 }
 
-ParamSpec task_param_spec() {
-  return {"task",
-          ParamType::string,
-          std::string("pose"),
-          -kInf,
-          kInf,
-          "",
-          "'pose': position and orientation (6 rows), 'position': position only (3 rows)"};
+param::Builder task_param() {
+  return param::string("task", "pose")
+      .doc("'pose': position and orientation (6 rows), 'position': position only (3 rows)");
 }
 
-int frame_param(const Params& params, const Model& model) {
+int frame_index_param(const Params& params, const Model& model) {
   const std::string& name = params.string("frame");
   const int id = model.find_frame(name);
   if (id < 0) {
@@ -40,7 +28,7 @@ int frame_param(const Params& params, const Model& model) {
   return id;
 }
 
-TaskSpace task_param(const Params& params) {
+TaskSpace task_space_param(const Params& params) {
   return params.choice("task", {"pose", "position"}) == 0 ? TaskSpace::kPose : TaskSpace::kPosition;
 }
 
@@ -66,9 +54,12 @@ Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Vector3d& p_desired,
   return e;
 }
 
-bool TaskSetpoint::read(Component& owner, const Input<CartesianCommand>& reference,
+bool TaskSetpoint::read(Component& owner, const Tick& tick,
+                        const Input<CartesianCommand>& reference,
                         const Eigen::Isometry3d& measured) noexcept {
-  if (!reference.has_value()) {
+  const bool arrived = reference.has_value();
+  stale_ = arrived && timeout_ns_ > 0 && tick.time_ns - reference.sample().stamp_ns > timeout_ns_;
+  if (!arrived || stale_) {
     if (!holding_) {
       position_ = measured.translation();
       rotation_ = measured.linear();

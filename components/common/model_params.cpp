@@ -1,0 +1,58 @@
+#include "common/model_params.hpp"
+
+#include <exception>
+
+#include "robotics/model/model_file.hpp"
+#include "runtime/errors.hpp"
+
+namespace ganglion::components {
+
+param::Builder model_param() {
+  return param::path("model").doc(
+      "robot model file (.urdf or DH .yaml); its joint order is the ports' order");
+}
+
+Model load_model_param(const Params& params, const std::string& name) {
+  const std::string& path = params.path(name);
+  try {
+    return load_model_file(path);
+  } catch (const std::exception& e) {
+    throw ConfigError("parameter '" + name + "': cannot load the robot model '" + path +
+                      "': " + e.what());
+  }
+}
+
+namespace {
+
+JointVector to_joint_vector(const std::vector<double>& values) {
+  JointVector v(static_cast<int>(values.size()));
+  for (int i = 0; i < v.size(); ++i) v[i] = values[static_cast<std::size_t>(i)];
+  return v;
+}
+
+}  // namespace
+
+JointVector joint_vector_param(const Params& params, const std::string& name, int n) {
+  return to_joint_vector(params.reals(name, static_cast<std::size_t>(n)));
+}
+
+JointVector joint_vector_param(const Params& params, const std::string& name, const Model& model) {
+  const auto values = params.reals(name);
+  if (static_cast<int>(values.size()) != model.nq()) {
+    throw ConfigError("parameter '" + name + "' has " + std::to_string(values.size()) +
+                      " entries, the model '" + model.name + "' has " + std::to_string(model.nq()) +
+                      " joints");
+  }
+  return to_joint_vector(values);
+}
+
+JointVector joint_count_param(const Params& params, const std::string& name) {
+  const auto values = params.reals(name);
+  if (values.empty() || values.size() > static_cast<std::size_t>(kMaxJoints)) {
+    throw ConfigError("parameter '" + name + "' must have 1.." + std::to_string(kMaxJoints) +
+                      " entries, found " + std::to_string(values.size()));
+  }
+  return to_joint_vector(values);
+}
+
+}  // namespace ganglion::components
