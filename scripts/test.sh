@@ -3,9 +3,11 @@
 #   1. Release build, all doctest suites through ctest;
 #   2. the installed package: a consumer project built with find_package(ganglion), and
 #      the out-of-tree plugin template built against it and run;
-#   3. ThreadSanitizer build of the buffer and executor suites (ctest label 'rt');
-#   4. AddressSanitizer + UndefinedBehaviorSanitizer build of every suite.
-# Environment: SANITIZERS=0 skips 3 and 4; JOBS (default 2).
+#   3. the robotics library, runtime, components and CLI alone: a build without the MuJoCo and
+#      Cyclone DDS bridges (GANGLION_WITH_MUJOCO=OFF, GANGLION_WITH_DDS=OFF) and its suites;
+#   4. ThreadSanitizer build of the buffer and executor suites (ctest label 'rt');
+#   5. AddressSanitizer + UndefinedBehaviorSanitizer build of every suite.
+# Environment: SANITIZERS=0 skips 4 and 5; JOBS (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -36,6 +38,15 @@ cmake --build build/template -j"$JOBS"
 build/install-test/bin/ganglion list --plugin-path build/template | grep -q "^controllers.my_spring_damper "
 build/install-test/bin/ganglion run plugins/template/config.yaml --plugin-path build/template \
     --deterministic --duration 3
+
+step "without the bridges (GANGLION_WITH_MUJOCO=OFF, GANGLION_WITH_DDS=OFF)"
+BUILD_DIR=build-lean bash scripts/build.sh -DGANGLION_WITH_MUJOCO=OFF -DGANGLION_WITH_DDS=OFF \
+    -DGANGLION_BUILD_BENCHMARKS=OFF
+if ldd build-lean/bin/ganglion | grep -Eq 'ddsc|mujoco'; then
+  echo "the CLI of a build without the bridges links Cyclone DDS or MuJoCo" >&2
+  exit 1
+fi
+ctest --test-dir build-lean --output-on-failure
 
 if [ "${SANITIZERS:-1}" != "0" ]; then
   step "ThreadSanitizer build (buffers, executors)"

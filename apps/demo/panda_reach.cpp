@@ -149,7 +149,7 @@ PandaReachResult run_panda_reach(const PandaReachOptions& options) {
         w.last_reference.pose.orientation.angularDistance(w.last_pose.orientation);
   }
   if (options.plot && !r.csv.empty()) {
-    r.figures = cli::plot_csv(r.csv, options.output_dir / "plots").figures;
+    r.figures = cli::plot_csv(r.csv, options.output_dir / "reach_plots").figures;
   }
   return r;
 }

@@ -5,6 +5,7 @@
 // into an output folder (default out/panda-reach).
 //   ganglion-demo [--output DIR] [--duration S] [--set component.param=value]...
 #include <cstdio>
+#include <filesystem>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -53,8 +54,12 @@ int main(int argc, char** argv) {
   std::printf("  simulated                %.2f s in %.3f s wall (%.1fx real time)\n", r.simulated_s,
               r.wall_s, r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0);
   if (!r.csv.empty()) {
-    std::printf("  wrote %s\n", r.csv.string().c_str());
-    for (const auto& f : r.figures) std::printf("        %s\n", f.string().c_str());
+    std::printf("  wrote %s\n", std::filesystem::proximate(r.csv).string().c_str());
+    if (!r.figures.empty()) {
+      std::printf("        %s/", std::filesystem::proximate(r.figures.front().parent_path()).c_str());
+      for (const auto& f : r.figures) std::printf(" %s", f.filename().c_str());
+      std::printf("\n");
+    }
   }
   if (r.faulted) {
     std::fprintf(stderr, "ganglion-demo: the run stopped: %s\n", r.fault.c_str());

@@ -59,6 +59,6 @@ connections:
   - robot.state -> limits.state
   - limits.effort -> robot.effort
 record:
-  file: out/panda/reach.csv
+  file: out/panda-reach/reach.csv
   rate_hz: 250
   ports: [robot.state, fk.pose, planner.reference, controller.effort, limits.effort]

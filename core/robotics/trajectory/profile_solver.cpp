@@ -1,3 +1,4 @@
+#include "robotics/math/constants.hpp"
 #include "robotics/trajectory/profile_solver.hpp"
 
 #include <algorithm>
@@ -13,7 +14,6 @@
 namespace ganglion {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Relative tolerance on accelerations when choosing the extremal shape.
 constexpr double kShapeTol = 1e-8;

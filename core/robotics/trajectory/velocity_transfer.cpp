@@ -1,3 +1,4 @@
+#include "robotics/math/constants.hpp"
 #include "robotics/trajectory/velocity_transfer.hpp"
 
 #include <algorithm>
@@ -7,7 +8,6 @@
 namespace ganglion {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
