@@ -9,6 +9,12 @@ elseif(GANGLION_SANITIZE STREQUAL "address")
                       -fno-sanitize-recover=undefined -g -O1)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(GANGLION_SANITIZER_BUILD=1)
+elseif(GANGLION_FUZZ)
+  # Coverage for libFuzzer in every target, and ASan + UBSan; the fuzzers link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(GANGLION_SANITIZER_BUILD=1)
 elseif(NOT GANGLION_SANITIZE STREQUAL "")
   message(FATAL_ERROR "GANGLION_SANITIZE must be '', 'thread' or 'address', found '${GANGLION_SANITIZE}'")
 endif()

@@ -19,6 +19,7 @@ PACKAGES=(
   libreaderwriterqueue-dev
   rt-tests
   gnuplot-nox fonts-dejavu-core
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -5,9 +5,10 @@
 #      the out-of-tree plugin template built against it and run;
 #   3. the robotics library, runtime, components and CLI alone: a build without the MuJoCo and
 #      Cyclone DDS bridges (GANGLION_WITH_MUJOCO=OFF, GANGLION_WITH_DDS=OFF) and its suites;
-#   4. ThreadSanitizer build of the buffer and executor suites (ctest label 'rt');
-#   5. AddressSanitizer + UndefinedBehaviorSanitizer build of every suite.
-# Environment: SANITIZERS=0 skips 4 and 5; JOBS (default 2).
+#   4. the libFuzzer targets (clang; scripts/fuzz.sh), FUZZ_SECONDS each (default 40);
+#   5. ThreadSanitizer build of the buffer and executor suites (ctest label 'rt');
+#   6. AddressSanitizer + UndefinedBehaviorSanitizer build of every suite.
+# Environment: SANITIZERS=0 skips 4 to 6; JOBS (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -49,6 +50,9 @@ fi
 ctest --test-dir build-lean --output-on-failure
 
 if [ "${SANITIZERS:-1}" != "0" ]; then
+  step "fuzzing: graph configs, --set values, DDS inbound messages"
+  bash scripts/fuzz.sh "${FUZZ_SECONDS:-40}"
+
   step "ThreadSanitizer build (buffers, executors)"
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGANGLION_SANITIZE=thread \
         -DGANGLION_BUILD_BENCHMARKS=OFF >/dev/null

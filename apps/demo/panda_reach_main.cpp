@@ -5,9 +5,9 @@
 // into an output folder (default out/panda-reach).
 //   ganglion-demo [--output DIR] [--duration S] [--set component.param=value]...
 #include <cstdio>
-#include <filesystem>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include "demo/panda_reach.hpp"
@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
   std::printf("  final orientation error  %.3g rad\n", r.orientation_error_rad);
   std::printf("  max tracking error       %.3g m (hand against the planner's path)\n",
               r.max_tracking_error_m);
-  std::printf("  max drift while holding  %.3g m (after the path; the posture task moves the arm)\n",
-              r.max_hold_drift_m);
+  std::printf(
+      "  max drift while holding  %.3g m (after the path; the posture task moves the arm)\n",
+      r.max_hold_drift_m);
   std::printf("  peak effort              %.3g N*m (joint %d; %.0f%% of a joint's limit at most)\n",
               r.peak_effort, r.peak_joint + 1, 100.0 * r.peak_effort_ratio);
   std::printf("  simulated                %.2f s in %.3f s wall (%.1fx real time)\n", r.simulated_s,
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
   if (!r.csv.empty()) {
     std::printf("  wrote %s\n", std::filesystem::proximate(r.csv).string().c_str());
     if (!r.figures.empty()) {
-      std::printf("        %s/", std::filesystem::proximate(r.figures.front().parent_path()).c_str());
+      std::printf("        %s/",
+                  std::filesystem::proximate(r.figures.front().parent_path()).c_str());
       for (const auto& f : r.figures) std::printf(" %s", f.filename().c_str());
       std::printf("\n");
     }
@@ -65,8 +67,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ganglion-demo: the run stopped: %s\n", r.fault.c_str());
     return 1;
   }
-  const bool ok = r.position_error_m < 1e-3 && r.orientation_error_rad < 1e-3 &&
-                  r.actuator_status != 3;
+  const bool ok =
+      r.position_error_m < 1e-3 && r.orientation_error_rad < 1e-3 && r.actuator_status != 3;
   std::printf("\n%s\n", ok ? "goal reached within 1 mm / 1 mrad" : "GOAL NOT REACHED");
   return ok ? 0 : 1;
 }

@@ -12,7 +12,9 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
+#include "plot.hpp"
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/graph_builder.hpp"
@@ -21,7 +23,6 @@
 #include "runtime/realtime_executor.hpp"
 #include "runtime/run.hpp"
 #include "runtime/run_view.hpp"
-#include "plot.hpp"
 
 namespace ganglion::cli {
 
@@ -136,6 +137,8 @@ std::unique_ptr<LoadedGraph> load_graph_command(const std::vector<std::string>& 
 int cmd_check(const std::vector<std::string>& args, std::ostream& out) {
   const auto g = load_graph_command(args, "check", out);
   if (!g) return kOk;
+  // Start-up conditions fail here as they would at the start of a run.
+  check_activation(g->spec, *g->graph);
   const GraphSpec& spec = g->spec;
   out << spec.file.string() << ": ok: " << spec.components.size() << " components in "
       << spec.threads.size() << " threads, " << spec.connections.size() << " connections, "
@@ -186,7 +189,7 @@ int cmd_plot(const std::vector<std::string>& args, std::ostream& out) {
   const std::string usage = "usage: ganglion plot RUN.csv [--output DIR]";
   po::options_description options("plot options");
   options.add_options()("help,h", "show this help")("csv", po::value<std::string>(),
-                                                   "a recording (CSV with a header row)")(
+                                                    "a recording (CSV with a header row)")(
       "output,o", po::value<std::string>(),
       "directory for the PNGs (default: next to the CSV, <name>_plots/)");
   po::positional_options_description pos;
@@ -308,8 +311,13 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   double duration = 0;
   if (p.vars.count("duration")) {
     duration = p.vars["duration"].as<double>();
-    if (!(duration > 0.0) || !std::isfinite(duration)) {
-      throw UsageError("--duration must be a positive number of seconds");
+    if (!(duration > 0.0 && duration <= kMaxRunSeconds)) {
+      std::ostringstream found;
+      found << duration;
+      throw UsageError(
+          "--duration must be a number of seconds in (0, 1e9] (times are int64 "
+          "nanoseconds), found " +
+          found.str());
     }
   } else if (deterministic) {
     throw UsageError("--deterministic needs --duration S\n" + usage);

@@ -4,6 +4,7 @@ add_library(ganglion_runtime SHARED
   component.cpp
   component_type.cpp
   deterministic_executor.cpp
+  errors.cpp
   graph.cpp
   graph_builder.cpp
   graph_loader.cpp

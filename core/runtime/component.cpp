@@ -120,13 +120,19 @@ void Component::configure(const Params& params) {
   require_state(State::kUnconfigured, "configure");
   try {
     on_configure(params);
-  } catch (const ConfigError& e) {
-    const std::string msg = e.what();
+  } catch (...) {
     // Messages from Params already name the component; don't say it twice.
-    if (msg.find(label()) == 0) throw;
-    throw ConfigError(label() + ": " + msg);
-  } catch (const std::exception& e) {
-    throw ConfigError(label() + ": configure failed: " + e.what());
+    std::string context = label() + ": ";
+    try {
+      throw;
+    } catch (const ConfigError& e) {
+      if (std::string(e.what()).rfind(label(), 0) == 0) context.clear();
+    } catch (const std::exception&) {
+      context += "configure failed: ";
+    } catch (...) {
+      context += "configure ";
+    }
+    rethrow_owned(context);
   }
   state_.store(State::kInactive, std::memory_order_release);
 }
@@ -134,25 +140,43 @@ void Component::configure(const Params& params) {
 void Component::activate() {
   require_state(State::kInactive, "activate");
   fault_reason_[0] = '\0';
-  on_activate();
+  try {
+    on_activate();
+  } catch (...) {
+    rethrow_owned(label() + ": activate failed: ", label() + ": ");
+  }
   state_.store(State::kActive, std::memory_order_release);
 }
 
 void Component::deactivate() {
   require_state(State::kActive, "deactivate");
-  on_deactivate();
+  try {
+    on_deactivate();
+  } catch (...) {
+    // It may not have reached its safe command: not inactive, in error.
+    fault("deactivate failed");
+    rethrow_owned(label() + ": deactivate failed: ", label() + ": ");
+  }
   state_.store(State::kInactive, std::memory_order_release);
 }
 
 void Component::cleanup() {
   require_state(State::kInactive, "clean up");
-  on_cleanup();
+  try {
+    on_cleanup();
+  } catch (...) {
+    rethrow_owned(label() + ": clean-up failed: ", label() + ": ");
+  }
   state_.store(State::kUnconfigured, std::memory_order_release);
 }
 
 void Component::reset() {
   require_state(State::kError, "reset");
-  on_cleanup();
+  try {
+    on_cleanup();
+  } catch (...) {
+    rethrow_owned(label() + ": reset failed: ", label() + ": ");
+  }
   fault_reason_[0] = '\0';
   state_.store(State::kUnconfigured, std::memory_order_release);
 }

@@ -12,8 +12,8 @@ Component& instantiate(Graph& graph, const ComponentType& type, const std::strin
   std::unique_ptr<Component> made;
   try {
     made = type.factory();
-  } catch (const std::exception& e) {
-    throw ConfigError(owner + ": factory failed: " + e.what());
+  } catch (...) {
+    rethrow_owned(owner + ": factory failed: ");
   }
   if (!made) throw ConfigError(owner + ": factory returned no component");
   const Params params = resolve_params(type.params, given, owner);

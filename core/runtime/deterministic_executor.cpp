@@ -57,7 +57,7 @@ RunStatus DeterministicExecutor::run_for(std::int64_t duration_ns) {
 
 void DeterministicExecutor::stop() noexcept {
   if (!running_) return;
-  deactivate_all(graph_);
+  shutdown_error_ = deactivate_all(graph_);
   running_ = false;
 }
 

@@ -38,6 +38,8 @@ class DeterministicExecutor {
   RunStatus run_for(std::int64_t duration_ns);
   /// Deactivates every active component in reverse order (safe state).
   void stop() noexcept;
+  /// What failed to deactivate at stop() (see deactivate_all), empty if nothing.
+  const std::string& shutdown_error() const { return shutdown_error_; }
 
   /// Simulated time, ns since start().
   std::int64_t now_ns() const { return now_ns_; }
@@ -49,6 +51,7 @@ class DeterministicExecutor {
   std::vector<std::uint64_t> next_tick_;  // per group: index of the next tick
   std::int64_t now_ns_ = 0;
   bool running_ = false;
+  std::string shutdown_error_;
 };
 
 }  // namespace ganglion

@@ -49,8 +49,8 @@ void Graph::add_group(RateGroupSpec spec) {
     if (g.spec.name == spec.name)
       throw GraphError("graph: two groups are named '" + spec.name + "'");
   }
-  if (!(spec.rate_hz > 0.0) || !std::isfinite(spec.rate_hz) || spec.rate_hz > 1e6) {
-    throw GraphError("group '" + spec.name + "': rate_hz must be in (0, 1e6], found " +
+  if (!(spec.rate_hz >= kMinRateHz && spec.rate_hz <= kMaxRateHz)) {
+    throw GraphError("group '" + spec.name + "': rate_hz must be in [0.001, 1e6], found " +
                      std::to_string(spec.rate_hz));
   }
   if (spec.priority < 0 || spec.priority > 99) {
@@ -87,15 +87,15 @@ Component& Graph::add(const std::string& name, const std::string& type,
   }
   component->set_identity(name, type);
   component->set_log_queue(groups_[index].log.get());
+  node_by_name_.emplace(name, nodes_.size());
+  node_by_component_.emplace(component.get(), nodes_.size());
   nodes_.push_back(Node{std::move(keep_alive), std::move(component), index});
   return *nodes_.back().component;
 }
 
 Component* Graph::find(const std::string& name) const {
-  for (const auto& n : nodes_) {
-    if (n.component->name() == name) return n.component.get();
-  }
-  return nullptr;
+  const auto it = node_by_name_.find(name);
+  return it == node_by_name_.end() ? nullptr : nodes_[it->second].component.get();
 }
 
 std::vector<Component*> Graph::components() const {
@@ -105,9 +105,8 @@ std::vector<Component*> Graph::components() const {
 }
 
 std::size_t Graph::node_index(const Component& c) const {
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (nodes_[i].component.get() == &c) return i;
-  }
+  const auto it = node_by_component_.find(&c);
+  if (it != node_by_component_.end()) return it->second;
   throw GraphError("graph: " + c.label() + " is not in this graph");
 }
 
@@ -126,10 +125,10 @@ Graph::Endpoint Graph::resolve(const std::string& endpoint, PortDirection expect
   }
   const std::string cname = endpoint.substr(0, dot);
   const std::string pname = endpoint.substr(dot + 1);
-  std::vector<std::string> names;
-  for (const auto& n : nodes_) names.push_back(n.component->name());
   const Component* c = find(cname);
   if (c == nullptr) {
+    std::vector<std::string> names;  // for the suggestion only
+    for (const auto& n : nodes_) names.push_back(n.component->name());
     throw GraphError("connection '" + connection + "': no component '" + cname + "'" +
                      did_you_mean(cname, names));
   }

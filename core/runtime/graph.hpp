@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "runtime/channel.hpp"
@@ -32,6 +33,14 @@
 #include "runtime/telemetry.hpp"
 
 namespace ganglion {
+
+/// The rates a rate group may have, Hz. Times are int64 nanoseconds, which
+/// hold 292 years: with periods of at most 1000 s and runs of at most
+/// kMaxRunSeconds, no tick time can overflow.
+inline constexpr double kMinRateHz = 1e-3;
+inline constexpr double kMaxRateHz = 1e6;
+/// The longest run (deterministic or real time), s: about 31.7 years.
+inline constexpr double kMaxRunSeconds = 1e9;
 
 /// A rate group: a set of components updated together at one rate, on one
 /// thread in the real-time executor.
@@ -157,6 +166,10 @@ class Graph {
   InputBase& feed_port(const std::string& input, const char* type_name);
 
   std::vector<Node> nodes_;
+  // Indexes of nodes_, so that building a graph of N components and M
+  // connections takes O(N + M) lookups, not O(N (N + M)) scans.
+  std::unordered_map<std::string, std::size_t> node_by_name_;
+  std::unordered_map<const Component*, std::size_t> node_by_component_;
   std::vector<ScheduledGroup> groups_;
   std::vector<ConnectionInfo> connections_;
   std::vector<std::unique_ptr<ChannelBase>> channels_;

@@ -7,6 +7,7 @@
 #include "runtime/component_type.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/graph_loader.hpp"
+#include "runtime/rate_group.hpp"
 #include "runtime/text.hpp"
 
 namespace ganglion {
@@ -100,11 +101,13 @@ ParamValue convert_param(const RawParam& raw, const ParamSpec& spec, const std::
 
 std::unique_ptr<Graph> build_unfinalized_graph(const GraphSpec& spec, PluginRegistry& registry) {
   const std::string top = spec.file.string();
-  for (const std::string& plugin : spec.plugins) {
+  for (std::size_t i = 0; i < spec.plugins.size(); ++i) {
     try {
-      registry.load(registry.find(plugin, spec.plugin_path));
+      registry.load(registry.find(spec.plugins[i], spec.plugin_path));
     } catch (const ConfigError& e) {
-      throw ConfigError(top + ": " + e.what());
+      const std::string where =
+          i < spec.plugin_locations.size() ? spec.plugin_locations[i].str() : top;
+      throw ConfigError(where + ": " + e.what());
     }
   }
 
@@ -177,6 +180,28 @@ SourceLocation locate(const GraphSpec& spec, const GraphError& e) {
     }
   }
   return SourceLocation{spec.file.string(), 0, 0};
+}
+
+void check_activation(const GraphSpec& spec, Graph& graph) {
+  auto where = [&](const Component& c) {
+    for (const ComponentSpec& cs : spec.components) {  // only on an error: a scan is fine
+      if (cs.name == c.name()) return cs.where;
+    }
+    return SourceLocation{spec.file.string(), 0, 0};
+  };
+  for (ScheduledGroup& g : graph.groups()) {
+    for (Component* c : g.order) {
+      try {
+        c->activate();
+      } catch (const ConfigError& e) {
+        const std::string message = where(*c).str() + ": " + e.what();
+        (void)deactivate_all(graph);
+        throw ConfigError(message);
+      }
+    }
+  }
+  const std::string failed = deactivate_all(graph);
+  if (!failed.empty()) throw ConfigError(spec.file.string() + ": " + failed);
 }
 
 std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& registry) {

@@ -30,6 +30,14 @@ std::unique_ptr<Graph> build_graph(const GraphSpec& spec, PluginRegistry& regist
 /// (for a cycle: the connection from its first to its second component).
 SourceLocation locate(const GraphSpec& spec, const GraphError& error);
 
+/// What `ganglion check` adds to building: activates every component of the
+/// finalized `graph` in the order a run would (activate_all), then
+/// deactivates them all again, without running a tick, starting a service or
+/// touching the network. A component that fails to activate (a start-up
+/// condition, an input it needs) is a ConfigError at its config entry's
+/// file:line:column; those already active are deactivated first.
+void check_activation(const GraphSpec& spec, Graph& graph);
+
 /// As build_graph, but leaves finalize() to the caller, who may add taps
 /// first. Finalize errors then carry no file name.
 std::unique_ptr<Graph> build_unfinalized_graph(const GraphSpec& spec, PluginRegistry& registry);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <unordered_set>
 
 #include "runtime/errors.hpp"
 #include "runtime/text.hpp"
@@ -66,6 +67,8 @@ const std::vector<std::string> kIncludeKeys = {"ganglion", "plugins", "component
                                                "expose"};
 const std::vector<std::string> kBodyKeys = {"components", "connections", "expose"};
 const std::vector<std::string> kThreadKeys = {"rate_hz", "priority", "cpu"};
+/// Deeper include chains are refused (with a message) long before the stack could overflow.
+constexpr std::size_t kMaxIncludeDepth = 64;
 const std::vector<std::string> kEntryKeys = {"type",      "thread",  "params",
                                              "composite", "include", "set"};
 const std::vector<std::string> kConnectionKeys = {"from", "to", "policy"};
@@ -85,10 +88,11 @@ std::vector<std::pair<std::string, YAML::Node>> named_entries(const YAML::Node& 
   std::vector<std::pair<std::string, YAML::Node>> out;
   if (!node || node.IsNull()) return out;
   if (!node.IsMap()) fail(location(file, node), what + " must be a mapping of names");
+  std::unordered_set<std::string> seen;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = yaml::scalar(it->first, file, "a name");
-    for (const auto& [k, v] : out) {
-      if (k == key) fail(location(file, it->first), "duplicate key '" + key + "' in " + what);
+    if (!seen.insert(key).second) {
+      fail(location(file, it->first), "duplicate key '" + key + "' in " + what);
     }
     out.emplace_back(key, it->second);
   }
@@ -194,6 +198,7 @@ class Loader {
       }
       if (std::find(spec_.plugins.begin(), spec_.plugins.end(), name) == spec_.plugins.end()) {
         spec_.plugins.push_back(name);
+        spec_.plugin_locations.push_back(location(f, p));
       }
     }
   }
@@ -206,9 +211,12 @@ class Loader {
       RateGroupSpec g;
       g.name = name;
       g.rate_hz = t.real("rate_hz");
-      if (!(g.rate_hz > 0.0 && g.rate_hz <= 1e6)) {
+      if (!(g.rate_hz >= kMinRateHz && g.rate_hz <= kMaxRateHz)) {
         fail(location(file, t.get("rate_hz")),
-             "thread '" + name + "': rate_hz must be in (0, 1e6], found " + t.string("rate_hz"));
+             "thread '" + name +
+                 "': rate_hz must be in [0.001, 1e6] (a period of at most 1000 s), "
+                 "found " +
+                 t.string("rate_hz"));
       }
       if (t.has("priority")) {
         g.priority = static_cast<int>(t.integer("priority"));
@@ -357,6 +365,10 @@ class Loader {
            "include '" + rel + "': no such file (looked for " + path.string() + ")");
     }
     const fs::path canonical = fs::weakly_canonical(path);
+    if (include_stack_.size() >= kMaxIncludeDepth) {
+      fail(location(f, inc), "include '" + rel + "': includes nest deeper than " +
+                                 std::to_string(kMaxIncludeDepth) + " files");
+    }
     const auto again = std::find(include_stack_.begin(), include_stack_.end(), canonical);
     if (again != include_stack_.end()) {
       std::string chain;
@@ -510,7 +522,8 @@ void apply_override(GraphSpec& spec, const std::string& assignment) {
 GraphSpec load_graph_spec(const fs::path& file, const std::vector<std::string>& overrides) {
   GraphSpec spec;
   spec.file = file;
-  if (!fs::is_regular_file(file)) throw ConfigError(file.string() + ": no such file");
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw ConfigError(file.string() + ": no such file");
   Loader(spec).load_top(file);
   for (const auto& o : overrides) apply_override(spec, o);
   return spec;

@@ -82,6 +82,7 @@ struct GraphSpec {
   std::filesystem::path file;  ///< the top-level config
   int schema_version = 1;
   std::vector<std::string> plugins;                ///< names or paths, in order
+  std::vector<SourceLocation> plugin_locations;    ///< where each of `plugins` was named
   std::vector<std::filesystem::path> plugin_path;  ///< directories, absolute
   std::vector<RateGroupSpec> threads;              ///< in declaration order
   std::vector<ComponentSpec> components;           ///< in declaration order (depth first)

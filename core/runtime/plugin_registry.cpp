@@ -2,9 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
-#include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <sstream>
@@ -62,9 +62,20 @@ fs::path PluginRegistry::find(const std::string& name, const std::vector<fs::pat
     }
   }
   std::string searched;
-  for (const fs::path& dir : dirs) searched += "\n  " + dir.lexically_normal().string();
-  throw ConfigError("plugin '" + name + "': not found (looked for lib" + name + ".so, " + name +
-                    ".so, " + name + ") in:" + searched +
+  std::vector<std::string> available;  // the plugin names on the search path, for a suggestion
+  for (const fs::path& dir : dirs) {
+    searched += "\n  " + dir.lexically_normal().string();
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      if (entry.path().extension() != ".so") continue;
+      std::string stem = entry.path().stem().string();
+      if (stem.rfind("lib", 0) == 0) stem.erase(0, 3);
+      available.push_back(stem);
+    }
+  }
+  throw ConfigError("plugin '" + name + "': not found" + did_you_mean(name, available) +
+                    " (looked for lib" + name + ".so, " + name + ".so, " + name +
+                    ") in:" + searched +
                     "\nset GANGLION_PLUGIN_PATH or the config's plugin_path to its directory");
 }
 
@@ -205,13 +216,66 @@ const ServiceType& PluginRegistry::service(const std::string& section) const {
                     did_you_mean(section, service_names()));
 }
 
+namespace {
+
+/// A plugin's service behind the runtime's own: what its methods throw is
+/// rethrown as the runtime's error (rethrow_owned), and the plugin library is
+/// held until the service is destroyed.
+class GuardedService final : public Service {
+ public:
+  GuardedService(std::unique_ptr<Service> inner, std::shared_ptr<const void> library,
+                 std::string section)
+      : library_(std::move(library)), inner_(std::move(inner)), section_(std::move(section)) {}
+
+  void attach(Graph& graph) override {
+    try {
+      inner_->attach(graph);
+    } catch (...) {
+      rethrow_owned("");
+    }
+  }
+  void start(const RunView& run) override {
+    try {
+      inner_->start(run);
+    } catch (...) {
+      rethrow_owned("service '" + section_ + "': start failed: ");
+    }
+  }
+  void poll() override {
+    try {
+      inner_->poll();
+    } catch (...) {
+      rethrow_owned("service '" + section_ + "': ");
+    }
+  }
+  void stop() noexcept override { inner_->stop(); }
+  Service* target() override { return inner_->target(); }
+  std::vector<std::string> report() const override {
+    try {
+      return inner_->report();
+    } catch (...) {
+      rethrow_owned("service '" + section_ + "': ");
+    }
+  }
+
+ private:
+  std::shared_ptr<const void> library_;  // declared first: released last
+  std::unique_ptr<Service> inner_;
+  std::string section_;
+};
+
+}  // namespace
+
 std::shared_ptr<Service> PluginRegistry::make_service(const ServiceSection& section) const {
   const ServiceType& type = service(section.name);
-  std::unique_ptr<Service> made = type.make(section);
+  std::unique_ptr<Service> made;
+  try {
+    made = type.make(section);
+  } catch (...) {
+    rethrow_owned("");
+  }
   if (!made) throw ConfigError("service '" + section.name + "': its factory returned nothing");
-  // The deleter holds the plugin library, so the service's code outlives it.
-  std::shared_ptr<const void> keep = type.library;
-  return std::shared_ptr<Service>(made.release(), [keep](Service* s) { delete s; });
+  return std::make_shared<GuardedService>(std::move(made), type.library, section.name);
 }
 
 std::vector<std::string> PluginRegistry::load_all(const std::vector<fs::path>& dirs) {
@@ -248,7 +312,8 @@ std::vector<std::pair<std::string, std::string>> PluginRegistry::commands() cons
 int PluginRegistry::run_command(const std::string& name, const std::vector<std::string>& args,
                                 std::ostream& out, std::ostream& err) const {
   const auto it = commands_.find(name);
-  if (it == commands_.end()) throw ConfigError("no loaded plugin provides the command '" + name + "'");
+  if (it == commands_.end())
+    throw ConfigError("no loaded plugin provides the command '" + name + "'");
   // The exception object and its message may live in the plugin's code and
   // data: copy the message into a runtime-owned error while both exist.
   std::string message;

@@ -89,8 +89,8 @@ class PluginRegistry {
   std::vector<std::pair<std::string, std::string>> commands() const;
   /// Runs the subcommand `name` (see CommandType::main). What it throws is
   /// rethrown as a ConfigError owned by the runtime, carrying the message.
-  int run_command(const std::string& name, const std::vector<std::string>& args,
-                  std::ostream& out, std::ostream& err) const;
+  int run_command(const std::string& name, const std::vector<std::string>& args, std::ostream& out,
+                  std::ostream& err) const;
 
   /// Plugins loaded so far, in load order.
   const std::vector<LoadedPlugin>& plugins() const { return plugins_; }

@@ -64,19 +64,23 @@ void activate_all(Graph& graph) {
   }
 }
 
-void deactivate_all(Graph& graph) noexcept {
+std::string deactivate_all(Graph& graph) noexcept {
+  std::string failures;
   auto& groups = graph.groups();
   for (auto g = groups.rbegin(); g != groups.rend(); ++g) {
     for (auto c = g->order.rbegin(); c != g->order.rend(); ++c) {
       if ((*c)->state() != State::kActive) continue;
       try {
-        (*c)->deactivate();
+        (*c)->deactivate();  // rethrows as the runtime's error, naming the component
       } catch (const std::exception& e) {
-        std::fprintf(stderr, "ganglion: %s: deactivate failed: %s\n", (*c)->label().c_str(),
-                     e.what());
+        try {
+          failures += (failures.empty() ? "" : "; ") + std::string(e.what());
+        } catch (...) {  // no memory for the message: the state says enough
+        }
       }
     }
   }
+  return failures;
 }
 
 }  // namespace ganglion

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include <string>
+
 #include "runtime/graph.hpp"
 #include "runtime/latency_histogram.hpp"
 
@@ -42,7 +44,9 @@ void activate_all(Graph& graph);
 
 /// Deactivates every active component, in exactly the reverse of the
 /// activation order (actuators send their safe command here). Never throws:
-/// an exception from one component is reported and the rest still stop.
-void deactivate_all(Graph& graph) noexcept;
+/// a component whose on_deactivate() throws is left in `error` and the rest
+/// still stop. Returns what failed ("component 'x' (type): deactivate
+/// failed: ...", several joined by "; "), empty if nothing did.
+std::string deactivate_all(Graph& graph) noexcept;
 
 }  // namespace ganglion

@@ -271,7 +271,7 @@ void RealtimeExecutor::stop() {
   }
   threads_.clear();
   if (running_) {
-    deactivate_all(graph_);
+    shutdown_error_ = deactivate_all(graph_);
     running_ = false;
   }
   if (dma_latency_fd_ >= 0) {

@@ -106,6 +106,8 @@ class RealtimeExecutor {
   /// request_stop(), join every thread, deactivate every component in reverse
   /// order. Idempotent. After it, the statistics are exact.
   void stop();
+  /// What failed to deactivate at stop() (see deactivate_all), empty if nothing.
+  const std::string& shutdown_error() const { return shutdown_error_; }
   bool running() const noexcept { return running_; }
 
   /// What the machine did not grant (one line each), collected at start().
@@ -133,6 +135,7 @@ class RealtimeExecutor {
   std::atomic<int> stopped_by_{-1};  // group index whose policy or fault stopped the run
   int dma_latency_fd_ = -1;          // open while running, releases the request on close
   bool running_ = false;
+  std::string shutdown_error_;
 };
 
 /// Formats the statistics as the table `ganglion run` prints at the end.

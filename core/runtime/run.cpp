@@ -91,6 +91,10 @@ DeterministicRun run_deterministic(Graph& graph, std::int64_t duration_ns,
   }
   exec.stop();
   stop_services(graph);
+  if (!exec.shutdown_error().empty() && !run.status.faulted) {
+    run.status.faulted = true;
+    run.status.fault = exec.shutdown_error();
+  }
   run.simulated_ns = exec.now_ns();
   run.tick_counts = exec.tick_counts();
   run.wall_seconds =
@@ -119,7 +123,8 @@ RealtimeRun run_realtime(Graph& graph, const RealtimeOptions& options, std::int6
     while (!exec.stop_requested() && (duration_ns == 0 || exec.elapsed_ns() < duration_ns)) {
       const std::int64_t left_ms =
           duration_ns == 0 ? 100 : (duration_ns - exec.elapsed_ns()) / 1'000'000;
-      std::this_thread::sleep_for(std::chrono::milliseconds(std::clamp<std::int64_t>(left_ms, 1, 100)));
+      std::this_thread::sleep_for(
+          std::chrono::milliseconds(std::clamp<std::int64_t>(left_ms, 1, 100)));
       poll_services(graph);
       if (between) between(exec);
     }
@@ -129,6 +134,7 @@ RealtimeRun run_realtime(Graph& graph, const RealtimeOptions& options, std::int6
   if (between) between(exec);
   stop_services(graph);
   run.stop_reason = exec.stop_reason();
+  if (run.stop_reason.empty()) run.stop_reason = exec.shutdown_error();
   run.statistics = format_statistics(exec);
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -80,6 +80,9 @@ class Service {
   /// One line per problem seen while running (dropped samples, rejected
   /// inputs), printed at the end of a run. Default: none.
   virtual std::vector<std::string> report() const { return {}; }
+  /// The service itself; the runtime's wrapper around a plugin's service
+  /// returns the plugin's object (for tests and tools that look inside it).
+  virtual Service* target() { return this; }
 };
 
 /// A kind of service, as a plugin declares it.

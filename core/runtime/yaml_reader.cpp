@@ -1,7 +1,9 @@
 #include "runtime/yaml_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -110,12 +112,32 @@ std::string scalar(const YAML::Node& node, const std::string& file, const std::s
 }
 
 YAML::Node load_file(const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::is_directory(status)) {
+    throw ConfigError(file + ": is a directory, not a config file");
+  }
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw ConfigError(file +
+                      ": is not a regular file (a device, a pipe or a socket), not a "
+                      "config file");
+  }
   std::ifstream in(file);
   if (!in) throw ConfigError(file + ": cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  // YAML text has no NUL bytes: say where the first one is (a binary file, a bad copy).
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto line_start = text.rfind('\n', nul);
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n');
+    const auto column = nul - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    throw ConfigError(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                      ": a NUL byte (offset " + std::to_string(nul) +
+                      "): not a text file, or a damaged one");
+  }
   try {
-    return YAML::Load(text.str());
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     fail(location(file, e.mark), "YAML syntax error: " + e.msg);
   }

@@ -9,5 +9,7 @@ find_package(ganglion REQUIRED)
 
 # Builds libmy_controllers.so in the build directory, exporting only the
 # ganglion_plugin entry point, linked against ganglion::runtime and
-# ganglion::robotics (the robot model, kinematics and dynamics).
-ganglion_add_plugin(my_controllers SOURCES my_controller.cpp)
+# ganglion::robotics (the robot model, kinematics and dynamics) and the
+# component kit the standard components share (setpoints, model parameters,
+# the controller skeletons).
+ganglion_add_plugin(my_controllers SOURCES my_controller.cpp LIBS ganglion::component_kit)

@@ -8,25 +8,32 @@
 // gravity (with a model that matches the robot).
 //
 // How a component gets the robot model (README.md, "The robot model"):
-//   - a path parameter, param::path("model"), names the file; the graph
-//     builder resolves a relative path against the folder of the config;
-//   - on_configure() loads it with load_model_file() (URDF or DH .yaml) and
+//   - a path parameter, model_param() (param::path("model")), names the
+//     file; the graph builder resolves a relative path against the folder of
+//     the config;
+//   - on_configure() loads it with load_model_param() (load_model_file():
+//     URDF or DH .yaml, with a message naming the parameter and the file) and
 //     sizes this component's own Data workspace from it: both allocate, so
 //     both happen here, once;
 //   - update() calls the algorithms (gravity(), rnea(), ...) with the Model
 //     and that Data: they write into the Data and never allocate.
-#include <exception>
+// The pieces marked "kit" come from ganglion::component_kit (the headers
+// under common/), which every standard component uses too: the model and
+// joint-vector parameters, the state check, the effort check at the end of
+// the tick. A controller with a reference input derives from its
+// JointController or ModelJointController instead and writes only its law.
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/joint_setpoint.hpp"
+#include "common/model_params.hpp"
+#include "common/publish_effort.hpp"
 #include "robotics/dynamics/rnea.hpp"
 #include "robotics/model/data.hpp"
 #include "robotics/model/model.hpp"
-#include "robotics/model/model_file.hpp"
 #include "robotics/types/joint_command.hpp"
 #include "robotics/types/joint_state.hpp"
-#include "runtime/errors.hpp"
 #include "runtime/plugin.hpp"
 
 namespace my {
@@ -40,7 +47,7 @@ class SpringDamper final : public ganglion::Component {
   static std::vector<ganglion::ParamSpec> param_specs() {
     namespace param = ganglion::param;
     return {
-        param::path("model").doc("robot model (.urdf or DH .yaml), in the ports' joint order"),
+        ganglion::components::model_param(),  // kit
         param::real("stiffness", 50.0)
             .range(0.0, 1e6)
             .unit("N*m/rad or N/m")
@@ -63,40 +70,28 @@ class SpringDamper final : public ganglion::Component {
   // Configuration time: load the model, size the workspace, read and check
   // the parameters. May allocate; throws ConfigError naming what is wrong.
   void on_configure(const ganglion::Params& params) override {
-    const std::string& file = params.path("model");
-    try {
-      model_ = ganglion::load_model_file(file);
-    } catch (const std::exception& e) {
-      throw ganglion::ConfigError("parameter 'model': cannot load the robot model '" + file +
-                                  "': " + e.what());
-    }
+    namespace kit = ganglion::components;
+    model_ = kit::load_model_param(params);
     data_.emplace(model_);
-    const int n = model_.nq();
     k_ = params.real("stiffness");
     d_ = params.real("damping");
-    const std::vector<double> q0 = params.reals("posture", static_cast<std::size_t>(n));
-    q0_ = Eigen::Map<const Eigen::VectorXd>(q0.data(), n);
+    q0_ = kit::joint_vector_param(params, "posture", model_);
   }
 
   // Real time: no allocation, no locks, no I/O, no exceptions. A problem is
   // reported with fault(), which puts this component in its error state;
   // the actuator guard downstream then holds the robot.
   ganglion::UpdateStatus update(const ganglion::Tick&) noexcept override {
+    namespace kit = ganglion::components;
     if (!state.has_value()) return ganglion::UpdateStatus::kOk;  // nothing measured yet
     const ganglion::JointState& s = state.value();
-    if (s.size() != model_.nq() || s.qdot.size() != model_.nq()) {
-      fault("state has the wrong number of joints for the model");
-      return ganglion::UpdateStatus::kFault;
-    }
-    if (!s.q.allFinite() || !s.qdot.allFinite()) {
-      fault("state is not finite");
-      return ganglion::UpdateStatus::kFault;
-    }
+    // kit: a state of the wrong size or not finite faults this component.
+    if (!kit::check_joint_state(*this, s, model_.nq())) return ganglion::UpdateStatus::kFault;
     // gravity() runs RNEA at zero velocity and acceleration into data_ and
     // returns a reference to data_->tau: g(q) (n), N*m or N.
     effort.value().tau = k_ * (q0_ - s.q) - d_ * s.qdot + ganglion::gravity(model_, *data_, s.q);
-    effort.commit();
-    return ganglion::UpdateStatus::kOk;
+    // kit: publishes if finite, else faults (the guard downstream then holds).
+    return kit::publish_effort(*this, effort);
   }
 
  private:

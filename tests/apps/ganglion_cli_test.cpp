@@ -14,6 +14,7 @@
 #include "runtime/deterministic_executor.hpp"
 #include "runtime/graph_builder.hpp"
 #include "runtime/graph_loader.hpp"
+#include "runtime/plugin_registry.hpp"
 
 using namespace ganglion;
 
@@ -209,11 +210,11 @@ TEST_CASE("the record service writes one CSV of several groups' ports, losing no
   const auto cwd = std::filesystem::current_path();
   std::filesystem::current_path(dir);  // the section's file is relative to the working directory
   const std::string config = kConfigs + "/good/recorded.yaml";
-  const Result r = ganglion_cli({"run", config, "--deterministic", "--duration", "2",
-                                 "--plugin-path", kPlugins});
+  const Result r = ganglion_cli(
+      {"run", config, "--deterministic", "--duration", "2", "--plugin-path", kPlugins});
   const std::string first = read("recorded.csv");
-  const Result again = ganglion_cli({"run", config, "--deterministic", "--duration", "2",
-                                     "--plugin-path", kPlugins});
+  const Result again = ganglion_cli(
+      {"run", config, "--deterministic", "--duration", "2", "--plugin-path", kPlugins});
   const std::string second = read("recorded.csv");
   std::filesystem::current_path(cwd);
   REQUIRE_MESSAGE(r.code == 0, r.err);
@@ -224,8 +225,9 @@ TEST_CASE("the record service writes one CSV of several groups' ports, losing no
   std::istringstream in(first);
   std::string line;
   std::getline(in, line);
-  CHECK(line == "t,fast_count.out.seq,fast_count.out.value,slow_count.out.seq,"
-                "slow_count.out.value,doubled.out.seq,doubled.out.value");
+  CHECK(line ==
+        "t,fast_count.out.seq,fast_count.out.value,slow_count.out.seq,"
+        "slow_count.out.value,doubled.out.seq,doubled.out.value");
   // Rows at the fastest group's rate (1 kHz, the default): every fast sample
   // in order, the slow group's newest sample at each row's time.
   int rows = 0;
@@ -267,8 +269,8 @@ TEST_CASE("plot draws joint, error, effort and task figures of a recording as PN
   }
   const Result r = ganglion_cli({"plot", csv.string()});
   REQUIRE_MESSAGE(r.code == 0, r.err);
-  for (const char* name :
-       {"joints.png", "velocities.png", "errors.png", "efforts.png", "task.png", "orientation.png"}) {
+  for (const char* name : {"joints.png", "velocities.png", "errors.png", "efforts.png", "task.png",
+                           "orientation.png"}) {
     CAPTURE(name);
     const std::string png = read((dir / "run_plots" / name).string());
     REQUIRE(png.size() > 1000);
@@ -336,4 +338,131 @@ TEST_CASE("a long deterministic run shows progress on a terminal only") {
   CHECK(on_pipe.find('\r') == std::string::npos);
   CHECK(on_pipe.find("/ 10000.00 s simulated") == std::string::npos);
   CHECK(on_pipe.find("ran 10000000 ticks") != std::string::npos);
+}
+
+// Errors raised inside plugin code (an exception type of the plugin, its
+// vtable and text in the plugin's library) reach the user as messages after
+// every plugin has been unloaded: the runtime copies them at the boundary.
+TEST_CASE("errors thrown by plugin code are reported after the plugin is unloaded") {
+  const std::string p = kPlugins;
+  SUBCASE("from on_activate: check fails as run would, with the component and its line") {
+    const Result check =
+        ganglion_cli({"check", kConfigs + "/bad/bad_activate.yaml", "--plugin-path", p});
+    CHECK(check.code == 1);
+    CHECK(check.err.find("bad_activate.yaml:7:") != std::string::npos);
+    CHECK(check.err.find("component 'planner' (test.bad_activate): activate failed: needs at "
+                         "least 2 waypoints") != std::string::npos);
+    const Result run = ganglion_cli({"run", kConfigs + "/bad/bad_activate.yaml", "--plugin-path", p,
+                                     "--deterministic", "--duration", "0.01"});
+    CHECK(run.code == 1);
+    CHECK(run.err.find("component 'planner' (test.bad_activate): activate failed: needs at "
+                       "least 2 waypoints") != std::string::npos);
+  }
+  SUBCASE("from a service's attach") {
+    const Result check =
+        ganglion_cli({"check", kConfigs + "/bad/bad_service.yaml", "--plugin-path", p});
+    CHECK(check.code == 1);
+    CHECK(check.err.find("names an unknown port 'nowhere.out'") != std::string::npos);
+  }
+  SUBCASE("an exception that is not a std::exception") {
+    const Result check =
+        ganglion_cli({"check", kConfigs + "/bad/throws_int.yaml", "--plugin-path", p});
+    CHECK(check.code == 1);
+    CHECK(check.err.find("component 'odd' (test.throws_int): configure threw an exception that "
+                         "is not a std::exception") != std::string::npos);
+  }
+  SUBCASE("from on_deactivate: the run exits 1 and names the component") {
+    const Result run = ganglion_cli({"run", kConfigs + "/bad/bad_deactivate.yaml", "--plugin-path",
+                                     p, "--deterministic", "--duration", "0.01"});
+    CHECK(run.code == 1);
+    CHECK(run.err.find("component 'planner' (test.bad_deactivate): deactivate failed: brake "
+                       "did not engage") != std::string::npos);
+  }
+}
+
+TEST_CASE("times are bounded to what int64 nanoseconds hold, and say so") {
+  const Result rate =
+      ganglion_cli({"check", kConfigs + "/bad/tiny_rate.yaml", "--plugin-path", kPlugins});
+  CHECK(rate.code == 1);
+  CHECK(rate.err.find("tiny_rate.yaml:4:") != std::string::npos);
+  CHECK(rate.err.find("rate_hz must be in [0.001, 1e6]") != std::string::npos);
+  const Result duration = ganglion_cli({"run", kConfigs + "/good/composite.yaml", "--plugin-path",
+                                        kPlugins, "--deterministic", "--duration", "1e10"});
+  CHECK(duration.code == 2);
+  CHECK(duration.err.find("--duration must be a number of seconds in (0, 1e9]") !=
+        std::string::npos);
+}
+
+TEST_CASE("an include chain deeper than the limit is an error, not a stack overflow") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_deep_include";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const int depth = 2000;
+  for (int i = 1; i <= depth; ++i) {
+    std::ofstream f(dir / ("g" + std::to_string(i) + ".yaml"));
+    f << "components:\n";
+    if (i < depth)
+      f << "  inner: {include: g" << i + 1 << ".yaml}\n";
+    else
+      f << "  c: {type: test.counter}\n";
+  }
+  {
+    std::ofstream top(dir / "top.yaml");
+    top << "ganglion: 1\nplugins: [ganglion_test_plugin]\nthreads:\n  control: {rate_hz: 100}\n"
+        << "components:\n  outer: {include: g1.yaml}\n";
+  }
+  const Result r = ganglion_cli({"check", (dir / "top.yaml").string(), "--plugin-path", kPlugins});
+  CHECK(r.code == 1);
+  CHECK(r.err.find("includes nest deeper than 64 files") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a command of a plugin: its exception becomes the runtime's message") {
+  PluginRegistry registry;
+  registry.load(registry.find("ganglion_test_plugin", {kPlugins}));
+  REQUIRE(registry.has_command("test-command"));
+  std::ostringstream out, err;
+  CHECK_THROWS_WITH_AS(registry.run_command("test-command", {}, out, err), "the command failed",
+                       ConfigError);
+}
+
+TEST_CASE("config files that are not text files, and missing plugins, get a clear message") {
+  const auto dir = std::filesystem::temp_directory_path() / "ganglion_not_text";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  SUBCASE("a directory") {
+    const Result r = ganglion_cli({"check", dir.string()});
+    CHECK(r.code == 1);
+    CHECK(r.err.find("is a directory, not a config file") != std::string::npos);
+  }
+  SUBCASE("a device") {
+    const Result r = ganglion_cli({"check", "/dev/null"});
+    CHECK(r.code == 1);
+    CHECK(r.err.find("/dev/null: is not a regular file") != std::string::npos);
+  }
+  SUBCASE("a NUL byte, with its line and column") {
+    const auto file = dir / "nul.yaml";
+    {
+      std::ofstream f(file, std::ios::binary);
+      f << "ganglion: 1\nthreads:\n  co";
+      f.put('\0');
+      f << "ntrol: {rate_hz: 10}\n";
+    }
+    const Result r = ganglion_cli({"check", file.string()});
+    CHECK(r.code == 1);
+    CHECK(r.err.find("nul.yaml:3:5: a NUL byte (offset 25)") != std::string::npos);
+  }
+  SUBCASE("a plugin that is not on the search path: where it is named, and a suggestion") {
+    const auto file = dir / "typo.yaml";
+    {
+      std::ofstream f(file);
+      f << "ganglion: 1\nplugins: [ganglion_test_plugn]\nthreads:\n  control: {rate_hz: 10}\n"
+        << "components:\n  c: {type: test.counter}\n";
+    }
+    const Result r = ganglion_cli({"check", file.string(), "--plugin-path", kPlugins});
+    CHECK(r.code == 1);
+    CHECK(r.err.find("typo.yaml:2:11: plugin 'ganglion_test_plugn': not found (did you mean "
+                     "'ganglion_test_plugin'") != std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -71,14 +71,14 @@ const Case kBad[] = {
     {"bad/bad_configure.yaml", "bad/bad_configure.yaml:6:11",
      "component 'serial' (test.bad_configure): configure failed: no hardware on /dev/ttyX"},
     {"bad/missing_version.yaml", "bad/missing_version.yaml:1:1", "missing 'ganglion: 1'"},
-    {"bad/bad_rate.yaml", "bad/bad_rate.yaml:3:22", "rate_hz must be in (0, 1e6], found -5"},
+    {"bad/bad_rate.yaml", "bad/bad_rate.yaml:3:22", "rate_hz must be in [0.001, 1e6] (a period of at most 1000 s), found -5"},
     {"bad/unknown_section.yaml", "bad/unknown_section.yaml:7:1",
      "unknown key 'recrod' in the top level (did you mean 'record'?)"},
     {"bad/record_port.yaml", "bad/record_port.yaml:9:20",
      "component 'src' (test.counter) has no port 'outt' (did you mean 'out'?)"},
     {"bad/record_key.yaml", "bad/record_key.yaml:9:3",
      "unknown key 'rate_hx' in section 'record' (did you mean 'rate_hz'?)"},
-    {"bad/missing_plugin.yaml", "bad/missing_plugin.yaml",
+    {"bad/missing_plugin.yaml", "bad/missing_plugin.yaml:2:11",
      "plugin 'ganglion_no_such_plugin': not found"},
 };
 
