@@ -44,7 +44,7 @@ const char* kUsage =
     "  check FILE   validate a graph without running it\n"
     "  list         list every component type the plugins provide\n"
     "  graph FILE   print the flattened graph as Graphviz DOT\n"
-    "  plot CSV     draw PNG figures of a recording (the record service's CSV)\n"
+    "  plot CSV     draw PNG figures of a recording (a record: section's or --record's CSV)\n"
     "%s"
     "\n"
     "'ganglion <command> --help' describes a command's options.\n";

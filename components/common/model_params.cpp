@@ -12,6 +12,22 @@ param::Builder model_param() {
       "robot model file (.urdf or DH .yaml); its joint order is the ports' order");
 }
 
+param::Builder frame_param() {
+  return param::string("frame").doc("controlled frame of the model (e.g. the Panda's 'flange')");
+}
+
+int frame_index_param(const Params& params, const Model& model) {
+  const std::string& name = params.string("frame");
+  const int id = model.find_frame(name);
+  if (id < 0) {
+    std::string names;
+    for (const Frame& f : model.frames) names += (names.empty() ? "" : ", ") + f.name;
+    throw ConfigError("parameter 'frame': the model '" + model.name + "' has no frame '" + name +
+                      "' (its frames: " + names + ")");
+  }
+  return id;
+}
+
 Model load_model_param(const Params& params, const std::string& name) {
   const std::string& path = params.path(name);
   try {

@@ -26,6 +26,13 @@ param::Builder model_param();
 /// naming the parameter and the file if it cannot be loaded.
 Model load_model_param(const Params& params, const std::string& name = "model");
 
+/// Spec of the `frame` parameter (required): a frame of the model.
+param::Builder frame_param();
+
+/// The index of the model frame the `frame` parameter names; throws
+/// ConfigError listing the model's frames if there is none of that name.
+int frame_index_param(const Params& params, const Model& model);
+
 /// The real-vector parameter `name` with exactly one entry per joint of
 /// `model`, as a JointVector (nq). Throws ConfigError naming the parameter,
 /// the model and both sizes otherwise.

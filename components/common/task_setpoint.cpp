@@ -7,25 +7,9 @@
 
 namespace ganglion::components {
 
-param::Builder frame_param() {
-  return param::string("frame").doc("controlled frame of the model (e.g. the Panda's 'flange')");
-}
-
 param::Builder task_param() {
   return param::string("task", "pose")
       .doc("'pose': position and orientation (6 rows), 'position': position only (3 rows)");
-}
-
-int frame_index_param(const Params& params, const Model& model) {
-  const std::string& name = params.string("frame");
-  const int id = model.find_frame(name);
-  if (id < 0) {
-    std::string names;
-    for (const Frame& f : model.frames) names += (names.empty() ? "" : ", ") + f.name;
-    throw ConfigError("parameter 'frame': the model '" + model.name + "' has no frame '" + name +
-                      "' (its frames: " + names + ")");
-  }
-  return id;
 }
 
 TaskSpace task_space_param(const Params& params) {

@@ -1,14 +1,15 @@
 #pragma once
 /// @file task_setpoint.hpp
-/// What the operational-space controllers share: the `frame` and `task`
-/// parameters, the task-space gains, the pose error and the task set-point
-/// (the fresh CartesianCommand reference, or a hold of the measured pose).
+/// What the operational-space controllers share: the `task` parameter, the task-space gains, the
+/// pose error and the task set-point (the fresh CartesianCommand reference, or a hold of the
+/// measured pose).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 
+#include "common/model_params.hpp"
 #include "robotics/dynamics/operational_space.hpp"
 #include "robotics/model/model.hpp"
 #include "robotics/types/spatial.hpp"
@@ -16,14 +17,9 @@
 
 namespace ganglion::components {
 
-/// Spec of the `frame` parameter (required).
-param::Builder frame_param();
 /// Spec of the `task` parameter ("pose": 6 rows, "position": 3 rows).
 param::Builder task_param();
 
-/// The frame index of the `frame` parameter; throws ConfigError listing
-/// the model's frames if there is none of that name.
-int frame_index_param(const Params& params, const Model& model);
 /// The `task` parameter; throws ConfigError unless "pose" or "position".
 TaskSpace task_space_param(const Params& params);
 /// Rows of a task: 6 for kPose, 3 for kPosition.

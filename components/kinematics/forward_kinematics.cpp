@@ -3,10 +3,9 @@
 #include <Eigen/Geometry>
 #include <limits>
 
+#include "common/model_params.hpp"
 #include "robotics/kinematics/forward_kinematics.hpp"
 #include "robotics/kinematics/jacobian.hpp"
-#include "robotics/model/model_file.hpp"
-#include "runtime/errors.hpp"
 
 namespace ganglion::components {
 
@@ -17,28 +16,14 @@ ForwardKinematics::~ForwardKinematics() = default;
 
 std::vector<ParamSpec> ForwardKinematics::param_specs() {
   return {
-      param::path("model").doc("robot model file: URDF (.urdf) or DH table (.yaml)"),
+      model_param(),
       param::string("frame").doc("name of the model frame to publish (e.g. 'flange')"),
   };
 }
 
 void ForwardKinematics::on_configure(const Params& params) {
-  const std::string& file = params.path("model");
-  try {
-    model_ = std::make_unique<Model>(load_model_file(file));
-  } catch (const std::exception& e) {
-    throw ConfigError("parameter 'model': cannot load '" + file + "': " + e.what());
-  }
-  const std::string& name = params.string("frame");
-  frame_ = model_->find_frame(name);
-  if (frame_ < 0) {
-    std::string known;
-    for (int i = 0; i < model_->nframes(); ++i) {
-      known += (i == 0 ? "" : ", ") + model_->frames[static_cast<std::size_t>(i)].name;
-    }
-    throw ConfigError("parameter 'frame': model '" + file + "' has no frame '" + name +
-                      "' (frames: " + known + ")");
-  }
+  model_ = std::make_unique<Model>(load_model_param(params));
+  frame_ = frame_index_param(params, *model_);
   data_ = std::make_unique<Data>(*model_);
 }
 

@@ -1,10 +1,3 @@
 # supervisors: the component classes (a library tests link directly) and the
 # ganglion_supervisors plugin that exports them.
-add_library(ganglion_supervisors_components STATIC state_monitor.cpp)
-add_library(ganglion::supervisors_components ALIAS ganglion_supervisors_components)
-target_include_directories(ganglion_supervisors_components PUBLIC ${PROJECT_SOURCE_DIR}/components)
-target_link_libraries(ganglion_supervisors_components PUBLIC ganglion::runtime ganglion::robotics)
-set_target_properties(ganglion_supervisors_components PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-ganglion_strict_warnings(ganglion_supervisors_components)
-
-ganglion_add_plugin(ganglion_supervisors SOURCES plugin.cpp LIBS ganglion_supervisors_components)
+ganglion_add_role(supervisors SOURCES state_monitor.cpp)

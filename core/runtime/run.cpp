@@ -14,16 +14,26 @@ namespace ganglion {
 
 namespace {
 
-void start_services(Graph& graph, const RunView& view) {
-  for (const auto& s : graph.services()) s->start(view);
-}
-
 void poll_services(Graph& graph) {
   for (const auto& s : graph.services()) s->poll();
 }
 
 void stop_services(Graph& graph) {
   for (const auto& s : graph.services()) s->stop();
+}
+
+/// Starts the services of a run whose executor has started, with `view`
+/// (which must live until they are stopped); if one throws, stops the
+/// executor and the services and rethrows.
+template <class Executor>
+void start_services(Graph& graph, const RunView& view, Executor& exec) {
+  try {
+    for (const auto& s : graph.services()) s->start(view);
+  } catch (...) {
+    exec.stop();
+    stop_services(graph);
+    throw;
+  }
 }
 
 // The real-time run's signal handling: the first SIGINT/SIGTERM asks the
@@ -73,13 +83,7 @@ DeterministicRun run_deterministic(Graph& graph, std::int64_t duration_ns,
   DeterministicExecutor exec(graph);
   exec.start();
   const DeterministicRunView view(exec, graph);
-  try {
-    start_services(graph, view);
-  } catch (...) {
-    exec.stop();
-    stop_services(graph);
-    throw;
-  }
+  start_services(graph, view, exec);
   DeterministicRun run;
   while (exec.now_ns() < duration_ns && !run.status.faulted) {
     const RunStatus s = exec.run_for(std::min(slice_ns, duration_ns - exec.now_ns()));
@@ -112,13 +116,7 @@ RealtimeRun run_realtime(Graph& graph, const RealtimeOptions& options, std::int6
     const StopSignals signals(exec);
     exec.start();
     const RealtimeRunView view(exec, graph);
-    try {
-      start_services(graph, view);
-    } catch (...) {
-      exec.stop();
-      stop_services(graph);
-      throw;
-    }
+    start_services(graph, view, exec);
     if (started) started(exec);
     while (!exec.stop_requested() && (duration_ns == 0 || exec.elapsed_ns() < duration_ns)) {
       const std::int64_t left_ms =

@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "robotics/math/sincos.hpp"
+#include "robotics/model/axis_rotation.hpp"
 
 namespace ganglion {
 
@@ -24,26 +25,7 @@ void update_joint_transforms(const Model& model, Data& data, const JointVector& 
     // R = Rx Rot(axis, q): axis-aligned joints rotate two columns of Rx.
     double s, c;
     sincos(q[i], s, c);
-    switch (model.axis_kind[ui]) {
-      case AxisKind::kZ:
-        R.col(0) = c * Rx.col(0) + s * Rx.col(1);
-        R.col(1) = c * Rx.col(1) - s * Rx.col(0);
-        R.col(2) = Rx.col(2);
-        break;
-      case AxisKind::kX:
-        R.col(0) = Rx.col(0);
-        R.col(1) = c * Rx.col(1) + s * Rx.col(2);
-        R.col(2) = c * Rx.col(2) - s * Rx.col(1);
-        break;
-      case AxisKind::kY:
-        R.col(0) = c * Rx.col(0) - s * Rx.col(2);
-        R.col(1) = Rx.col(1);
-        R.col(2) = c * Rx.col(2) + s * Rx.col(0);
-        break;
-      default:
-        R.noalias() = Rx * Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
-        break;
-    }
+    rotate_about_joint_axis(Rx, model.axis_kind[ui], joint.axis, q[i], c, s, R);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "robotics/math/sincos.hpp"
+#include "robotics/model/axis_rotation.hpp"
 
 namespace ganglion {
 
@@ -47,27 +48,7 @@ inline void joint_pose(const Joint& joint, AxisKind kind, const PlacementShape& 
     out.translation() += q * axis;
     return;
   }
-  auto R = out.linear();
-  switch (kind) {
-    case AxisKind::kZ:
-      R.col(0) = c * M.col(0) + s * M.col(1);
-      R.col(1) = c * M.col(1) - s * M.col(0);
-      R.col(2) = M.col(2);
-      break;
-    case AxisKind::kX:
-      R.col(0) = M.col(0);
-      R.col(1) = c * M.col(1) + s * M.col(2);
-      R.col(2) = c * M.col(2) - s * M.col(1);
-      break;
-    case AxisKind::kY:
-      R.col(0) = c * M.col(0) - s * M.col(2);
-      R.col(1) = M.col(1);
-      R.col(2) = c * M.col(2) + s * M.col(0);
-      break;
-    default:  // AxisKind::kGeneral
-      R.noalias() = M * Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
-      break;
-  }
+  rotate_about_joint_axis(M, kind, joint.axis, q, c, s, out.linear());
 }
 
 void body_sweep(const Model& model, Data& data, const JointVector& q, int last_body) {
