@@ -129,7 +129,7 @@ void Limits::write_hold(const JointState* s) noexcept {
   effort.commit();
 }
 
-UpdateStatus Limits::update(const Tick&) noexcept {
+UpdateStatus Limits::update(const Tick& tick) noexcept {
   // The state: remember the last valid position (frozen once tripped).
   const bool valid = state_valid();
   const JointState* s = valid ? &state.value() : nullptr;
@@ -138,6 +138,9 @@ UpdateStatus Limits::update(const Tick&) noexcept {
     q_trip_ = s->q;
     have_q_ = true;
   }
+
+  // An emergency stop holds whatever the command says.
+  if (!tripped_ && tick.emergency_stop) trip("emergency stop");
 
   // The command: check it, or trip.
   if (!tripped_ && command.has_value()) {

@@ -12,6 +12,7 @@ DeterministicExecutor::DeterministicExecutor(Graph& graph) : graph_(graph) {
 
 void DeterministicExecutor::start() {
   if (running_) throw LifecycleError("deterministic executor: already started");
+  graph_.clear_emergency_stop();  // an emergency stop lasts one run
   activate_all(graph_);
   next_tick_.assign(graph_.groups().size(), 0);
   now_ns_ = 0;
@@ -35,7 +36,8 @@ RunStatus DeterministicExecutor::run_for(std::int64_t duration_ns) {
       }
     }
     if (best == groups.size()) break;
-    const Tick tick{best_time, groups[best].period_ns, next_tick_[best]};
+    const Tick tick{best_time, groups[best].period_ns, next_tick_[best],
+                    graph_.emergency_stop_requested()};
     const GroupTickResult r = run_group_tick(groups[best], tick);
     ++next_tick_[best];
     ++status.ticks;

@@ -20,6 +20,7 @@
 /// - Connections between groups impose no order; they go through wait-free
 ///   channels (latest: triple buffer; queue: SPSC ring).
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -135,6 +136,16 @@ class Graph {
   void finalize();
   bool finalized() const { return finalized_; }
 
+  /// Emergency stop: from the next tick of every group on, Tick::emergency_stop
+  /// is true, and every actuator guard holds (actuators.limits). Callable from
+  /// any thread and from a signal handler (one atomic store); it lasts until
+  /// clear_emergency_stop(), which only the start of a new run should call.
+  void request_emergency_stop() noexcept { estop_.store(true, std::memory_order_release); }
+  /// True once request_emergency_stop() was called.
+  bool emergency_stop_requested() const noexcept { return estop_.load(std::memory_order_acquire); }
+  /// Clears the emergency stop (an executor's start()).
+  void clear_emergency_stop() noexcept { estop_.store(false, std::memory_order_release); }
+
   /// The component called `name`, or nullptr.
   Component* find(const std::string& name) const;
   /// All components, in the order they were added.
@@ -176,6 +187,7 @@ class Graph {
   std::vector<std::shared_ptr<ChannelBase>> taps_;
   std::vector<std::shared_ptr<Service>> services_;  // after the nodes: destroyed first
   bool finalized_ = false;
+  std::atomic<bool> estop_{false};  // request_emergency_stop()
 };
 
 template <class T>

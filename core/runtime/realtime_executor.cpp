@@ -143,6 +143,7 @@ struct RealtimeExecutor::Handshake {
 void RealtimeExecutor::start() {
   if (running_) throw LifecycleError("real-time executor: already running");
   warnings_.clear();
+  graph_.clear_emergency_stop();  // an emergency stop lasts one run
   stop_.store(false);
   stopped_by_.store(-1);
   t0_.store(0);
@@ -212,7 +213,8 @@ void RealtimeExecutor::run_group(std::size_t index, Handshake& hs) noexcept {
     sleep_until(release);
     const std::int64_t woke = monotonic_ns();
     st.wakeup_latency.add(woke - release);
-    const Tick tick{static_cast<std::int64_t>(k) * period, period, k};
+    const Tick tick{static_cast<std::int64_t>(k) * period, period, k,
+                    graph_.emergency_stop_requested()};
     const GroupTickResult result = run_group_tick(g, tick, &r.timing);
     const std::int64_t end = monotonic_ns();
     st.tick_time.add(end - woke);

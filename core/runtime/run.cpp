@@ -37,10 +37,12 @@ void start_services(Graph& graph, const RunView& view, Executor& exec) {
 }
 
 // The real-time run's signal handling: the first SIGINT/SIGTERM asks the
-// executor to stop cleanly; a second one exits at once. Only
-// async-signal-safe calls in the handler (an atomic load, request_stop()'s
-// atomic store, _exit).
+// executor to stop cleanly; a second one exits at once; SIGUSR1 is the
+// emergency stop (every actuator guard holds from its group's next tick, the
+// run goes on). Only async-signal-safe calls in the handlers (atomic loads
+// and stores, _exit).
 std::atomic<RealtimeExecutor*> g_running{nullptr};
+std::atomic<Graph*> g_graph{nullptr};
 std::atomic<int> g_signals{0};
 
 extern "C" void on_stop_signal(int) {
@@ -48,30 +50,42 @@ extern "C" void on_stop_signal(int) {
   if (RealtimeExecutor* e = g_running.load()) e->request_stop();
 }
 
+extern "C" void on_emergency_stop_signal(int) {
+  if (Graph* g = g_graph.load()) g->request_emergency_stop();
+}
+
 /// Installs the handlers for its lifetime and restores the previous ones.
 class StopSignals {
  public:
-  explicit StopSignals(RealtimeExecutor& exec) {
+  StopSignals(RealtimeExecutor& exec, Graph& graph) {
     g_signals.store(0);
     g_running.store(&exec);
+    g_graph.store(&graph);
     struct sigaction sa {};
     sa.sa_handler = &on_stop_signal;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
+    struct sigaction estop {};
+    estop.sa_handler = &on_emergency_stop_signal;
+    sigemptyset(&estop.sa_mask);
+    sigaction(SIGUSR1, &estop, &old_usr1_);
   }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
   ~StopSignals() {
     g_running.store(nullptr);
+    g_graph.store(nullptr);
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGUSR1, &old_usr1_, nullptr);
   }
   bool received() const { return g_signals.load() > 0; }
 
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_usr1_ {};
 };
 
 }  // namespace
@@ -113,7 +127,7 @@ RealtimeRun run_realtime(Graph& graph, const RealtimeOptions& options, std::int6
   RealtimeExecutor exec(graph, options);
   RealtimeRun run;
   {
-    const StopSignals signals(exec);
+    const StopSignals signals(exec, graph);
     exec.start();
     const RealtimeRunView view(exec, graph);
     start_services(graph, view, exec);

@@ -54,7 +54,9 @@ struct RealtimeRun {
 /// no limit), the executor stops itself, or a signal arrives. For the length
 /// of the run SIGINT and SIGTERM are handled: the first asks for a clean stop
 /// (every thread finishes its tick), a second one exits the process at once
-/// (_exit(130)); the previous handlers are restored afterwards. Then stops
+/// (_exit(130)); SIGUSR1 requests the emergency stop
+/// (Graph::request_emergency_stop: every actuator guard holds, the run goes
+/// on until stopped); the previous handlers are restored afterwards. Then stops
 /// the executor (the safe state: every component deactivated) and the
 /// services. `started` (if given) is called once the executor runs, e.g. to
 /// print RealtimeExecutor::warnings(). Throws what a service's start()

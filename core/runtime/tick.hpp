@@ -14,6 +14,11 @@ struct Tick {
   std::int64_t time_ns = 0;    ///< release time of this tick, ns since the run started
   std::int64_t period_ns = 0;  ///< period of the rate group, ns
   std::uint64_t index = 0;     ///< 0 for the first tick after activation
+  /// True once an emergency stop has been requested for the run
+  /// (Graph::request_emergency_stop: a signal, a DDS command, a supervisor):
+  /// every actuator guard holds from this tick on. It stays true until the
+  /// run ends.
+  bool emergency_stop = false;
 
   /// Release time in seconds.
   double time() const { return static_cast<double>(time_ns) * 1e-9; }

@@ -2,12 +2,15 @@
 // deterministic run that reproduces the in-process result bit for bit.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "cli.hpp"
 #include "runtime/component_type.hpp"
@@ -465,4 +468,48 @@ TEST_CASE("config files that are not text files, and missing plugins, get a clea
                      "'ganglion_test_plugin'") != std::string::npos);
   }
   std::filesystem::remove_all(dir);
+}
+
+// The emergency stop from outside a real-time run: SIGUSR1 (what an operator's
+// e-stop button wired to the process sends) trips every actuator guard into
+// its hold within a tick, and the run goes on holding.
+TEST_CASE("SIGUSR1 during a real-time run trips the actuator guards into their hold") {
+  const auto csv = std::filesystem::temp_directory_path() / "ganglion_estop_status.csv";
+  std::filesystem::remove(csv);
+  std::thread operator_thread([&] {
+    // Press the button once the run is recording (so the handler is installed).
+    for (int i = 0; i < 400; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::ifstream in(csv);
+      std::string line;
+      int lines = 0;
+      while (std::getline(in, line)) ++lines;
+      if (lines > 50) break;
+    }
+    std::raise(SIGUSR1);
+  });
+  const Result r = ganglion_cli({"run", kConfigs + "/good/guarded_point_mass.yaml", "--duration",
+                                 "1.5", "--record", "guard.status=" + csv.string()});
+  operator_thread.join();
+  CHECK(r.code == 0);
+  // Status over the run: passing (0) first, then tripped (3) to the end, never back.
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "t,seq,value");
+  int passing = 0, tripped = 0, back = 0;
+  while (std::getline(in, line)) {
+    const std::string value = line.substr(line.rfind(',') + 1);
+    if (value == "0") {
+      ++passing;
+      if (tripped > 0) ++back;
+    } else if (value == "3") {
+      ++tripped;
+    }
+  }
+  CHECK(passing > 0);
+  CHECK(tripped > 100);
+  CHECK(back == 0);
+  CHECK(r.err.find("tripped: emergency stop; holding") != std::string::npos);
+  std::filesystem::remove(csv);
 }

@@ -248,3 +248,18 @@ TEST_CASE("limits: configuration errors") {
                        doctest::Contains("'hold_kd' has 2 entries, expected 1 (every joint) or 3"),
                        ConfigError);
 }
+
+TEST_CASE("limits: an emergency stop holds from the next tick, whatever the command says") {
+  PandaRig r(Params{});
+  const JointState s = panda_state(5, r.model);
+  r.step(effort_of({1, 1, 1, 1, 1, 1, 1}), s);
+  CHECK(r.status() == static_cast<std::int64_t>(ActuatorStatus::kPassing));
+  r.rig.graph().request_emergency_stop();       // from another thread, a signal, a DDS command
+  r.step(effort_of({1, 1, 1, 1, 1, 1, 1}), s);  // one tick: the latency is one period at most
+  CHECK(r.c().tripped());
+  CHECK(std::strcmp(r.c().trip_reason(), "emergency stop") == 0);
+  CHECK(r.status() == static_cast<std::int64_t>(ActuatorStatus::kTripped));
+  // The documented hold: g(q) + hold_kd damping at the trip position, not the command.
+  const JointVector hold = gravity_from_energy(r.model, s.q) - 5.0 * s.qdot;
+  CHECK((r.out() - hold).cwiseAbs().maxCoeff() < 1e-6);
+}
