@@ -28,7 +28,7 @@ const JointVector& rnea(const Model& model, Data& data, const JointVector& q,
 
 /// The same with external wrenches: f_ext.col(i) (6) is the wrench the
 /// environment exerts on body i, in body i's coordinates about its origin,
-/// (torque; force), N*m; N. tau then balances them too (tau = ... - J^T f_ext).
+/// (force; torque), N; N*m. tau then balances them too (tau = ... - J^T f_ext).
 const JointVector& rnea(const Model& model, Data& data, const JointVector& q,
                         const JointVector& qdot, const JointVector& qddot,
                         const SpatialColumns& f_ext);

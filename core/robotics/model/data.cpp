@@ -46,18 +46,18 @@ Data::Data(const Model& model)
       ik_dq(JointVector::Zero(model.nq())),
       ik_best_q(JointVector::Zero(model.nq())) {
   // Spatial inertia of each body about its own origin (Featherstone eq. 2.63):
-  //   I = [ Ic + m [c]x [c]x^T   m [c]x ]
-  //       [ m [c]x^T             m 1    ]
+  //   I = [ m 1      -m [c]x            ]
+  //       [ m [c]x   Ic - m [c]x [c]x   ]
   // with c the centre of mass and Ic the rotational inertia about it, body axes.
   for (int i = 0; i < model.nq(); ++i) {
     const Inertia& in = model.inertias[static_cast<std::size_t>(i)];
     Eigen::Matrix3d cx;
     cx << 0.0, -in.com.z(), in.com.y(), in.com.z(), 0.0, -in.com.x(), -in.com.y(), in.com.x(), 0.0;
     SpatialMatrix& I = body_spatial_inertia[static_cast<std::size_t>(i)];
-    I.topLeftCorner<3, 3>() = in.inertia + in.mass * cx * cx.transpose();
-    I.topRightCorner<3, 3>() = in.mass * cx;
-    I.bottomLeftCorner<3, 3>() = in.mass * cx.transpose();
-    I.bottomRightCorner<3, 3>() = in.mass * Eigen::Matrix3d::Identity();
+    I.topLeftCorner<3, 3>() = in.mass * Eigen::Matrix3d::Identity();
+    I.topRightCorner<3, 3>() = -in.mass * cx;
+    I.bottomLeftCorner<3, 3>() = in.mass * cx;
+    I.bottomRightCorner<3, 3>() = in.inertia - in.mass * cx * cx;
   }
   // Frames fixed to the base never move: forward kinematics leaves them alone.
   for (int k = 0; k < model.nframes(); ++k) {

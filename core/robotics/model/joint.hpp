@@ -49,14 +49,20 @@ struct JointDrive {
 /// parent's frame is placement * motion(q): the joint frame is fixed to the
 /// parent and the body frame coincides with the joint frame at q = 0.
 struct Joint {
-  std::string name;                       ///< unique joint name
-  JointType type = JointType::kRevolute;  ///< revolute or prismatic
-  int parent = -1;                        ///< parent body index, -1 for the base
-  Eigen::Isometry3d placement =
-      Eigen::Isometry3d::Identity();                ///< joint frame in the parent body frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in the joint frame (3)
-  JointLimits limits;                               ///< position, velocity, ... bounds
-  JointDrive drive;                                 ///< rotor, gear and friction
+  /// unique joint name
+  std::string name;
+  /// revolute or prismatic
+  JointType type = JointType::kRevolute;
+  /// parent body index, -1 for the base
+  int parent = -1;
+  /// joint frame in the parent body frame
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+  /// unit axis in the joint frame (3)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  /// position, velocity, ... bounds
+  JointLimits limits;
+  /// rotor, gear and friction
+  JointDrive drive;
 };
 
 }  // namespace ganglion

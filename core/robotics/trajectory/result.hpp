@@ -7,15 +7,21 @@ namespace ganglion {
 
 /// Outcome of JerkLimitedOtg::calculate() and update().
 enum class Result : int {
-  kWorking = 0,                     ///< trajectory computed (or being followed), not finished yet
-  kFinished = 1,                    ///< the target state has been reached
-  kError = -1,                      ///< unclassified failure
-  kErrorInvalidInput = -100,        ///< non-finite values, wrong sizes, limits of the wrong sign,
-                                    ///< or a state outside its limits
-  kErrorTrajectoryDuration = -101,  ///< the synchronised duration exceeds kMaxDuration
-  kErrorUnreachable = -110,         ///< a start or target state from which a limit must be violated
-                                    ///< (e.g. accelerating too hard too close to vmax)
-  kErrorSynchronization = -112,     ///< no common duration found (never for valid input)
+  /// trajectory computed (or being followed), not finished yet
+  kWorking = 0,
+  /// the target state has been reached
+  kFinished = 1,
+  /// unclassified failure
+  kError = -1,
+  /// non-finite values, wrong sizes, limits of the wrong sign, or a state outside its limits
+  kErrorInvalidInput = -100,
+  /// the synchronised duration exceeds kMaxDuration
+  kErrorTrajectoryDuration = -101,
+  /// a start or target state from which a limit must be violated (e.g. accelerating too hard
+  /// too close to vmax)
+  kErrorUnreachable = -110,
+  /// no common duration found (never for valid input)
+  kErrorSynchronization = -112,
 };
 
 /// True for the error codes.
@@ -31,11 +37,13 @@ enum class ControlInterface {
 
 /// How the DoFs' durations relate.
 enum class Synchronization {
-  kTime,   ///< all DoFs finish together at the earliest common feasible time
-  kPhase,  ///< as kTime, and when start and target are collinear across DoFs
-           ///< (and the limits allow) every DoF is a scaled copy of the slowest,
-           ///< so the path is a straight line in joint space
-  kNone,   ///< every DoF runs its own minimum-time profile
+  /// all DoFs finish together at the earliest common feasible time
+  kTime,
+  /// as kTime, and when start and target are collinear across DoFs (and the limits allow)
+  /// every DoF is a scaled copy of the slowest, so the path is a straight line in joint space
+  kPhase,
+  /// every DoF runs its own minimum-time profile
+  kNone,
 };
 
 /// Longest trajectory the generator will plan, s.

@@ -13,9 +13,10 @@ namespace ganglion {
 struct Pose {
   static constexpr const char* kTypeName = "Pose";
 
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< origin (3), m
-  Eigen::Quaterniond orientation =
-      Eigen::Quaterniond::Identity();  ///< unit quaternion (w, x, y, z)
+  /// origin (3), m
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  /// unit quaternion (w, x, y, z)
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 
   /// Fields in a fixed order, for recorders and bridges (quaternion as x, y, z, w).
   template <class F>
@@ -63,10 +64,10 @@ struct Wrench {
 struct CartesianCommand {
   static constexpr const char* kTypeName = "CartesianCommand";
 
-  Pose pose;                                                 ///< desired pose
-  Twist twist;                                               ///< desired velocity, m/s and rad/s
-  Eigen::Vector3d linear_accel = Eigen::Vector3d::Zero();    ///< desired acceleration (3), m/s^2
-  Eigen::Vector3d angular_accel = Eigen::Vector3d::Zero();   ///< desired acceleration (3), rad/s^2
+  Pose pose;                                                ///< desired pose
+  Twist twist;                                              ///< desired velocity, m/s and rad/s
+  Eigen::Vector3d linear_accel = Eigen::Vector3d::Zero();   ///< desired acceleration (3), m/s^2
+  Eigen::Vector3d angular_accel = Eigen::Vector3d::Zero();  ///< desired acceleration (3), rad/s^2
 
   /// Fields in a fixed order, for recorders and bridges.
   template <class F>

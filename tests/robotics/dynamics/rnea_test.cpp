@@ -157,7 +157,7 @@ TEST_CASE("Panda RNEA with external wrenches on every link equals KDL's to 1e-9"
       const JointVector w = ganglion::test::random_vector(6, gen, 5.0);
       f_ext.col(i) = w.head<6>();
       kf[static_cast<std::size_t>(2 * i + 1)] =
-          KDL::Wrench(KDL::Vector(w[3], w[4], w[5]), KDL::Vector(w[0], w[1], w[2]));
+          KDL::Wrench(KDL::Vector(w[0], w[1], w[2]), KDL::Vector(w[3], w[4], w[5]));
     }
     REQUIRE(kdl_rne.CartToJnt(ganglion::test::to_kdl(q), ganglion::test::to_kdl(qd),
                               ganglion::test::to_kdl(qdd), kf, tau_kdl) >= 0);
