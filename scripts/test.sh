@@ -36,14 +36,16 @@ step "out-of-tree plugin template against the installed package"
 rm -rf build/template
 cmake -S plugins/template -B build/template -DCMAKE_PREFIX_PATH="$root/build/install-test" >/dev/null
 cmake --build build/template -j"$JOBS"
-build/install-test/bin/ganglion list --plugin-path build/template | grep -q "^controllers.my_spring_damper "
+# (the listing is taken whole first: grep -q closing the pipe early would fail the pipeline)
+listing=$(build/install-test/bin/ganglion list --plugin-path build/template)
+grep -q "^controllers.my_spring_damper " <<<"$listing"
 build/install-test/bin/ganglion run plugins/template/config.yaml --plugin-path build/template \
     --deterministic --duration 3
 
 step "without the bridges (GANGLION_WITH_MUJOCO=OFF, GANGLION_WITH_DDS=OFF)"
 BUILD_DIR=build-lean bash scripts/build.sh -DGANGLION_WITH_MUJOCO=OFF -DGANGLION_WITH_DDS=OFF \
     -DGANGLION_BUILD_BENCHMARKS=OFF
-if ldd build-lean/bin/ganglion | grep -Eq 'ddsc|mujoco'; then
+if grep -Eq 'ddsc|mujoco' <<<"$(ldd build-lean/bin/ganglion)"; then
   echo "the CLI of a build without the bridges links Cyclone DDS or MuJoCo" >&2
   exit 1
 fi
