@@ -147,12 +147,12 @@ class Loader {
     }
     const StrictMap top(root, f, "the top level", top_keys);
     read_version(top, f);
-    include_stack_.push_back(fs::weakly_canonical(file));
+    include_stack_.push_back(canonical_path(file, SourceLocation{f, 0, 0}));
     read_plugins(top, file);
     if (top.has("plugin_path")) {
       for (const auto& d : sequence(top.get("plugin_path"), f, "plugin_path")) {
         spec_.plugin_path.push_back(
-            fs::weakly_canonical(file.parent_path() / yaml::scalar(d, f, "a directory")));
+            canonical_path(file.parent_path() / yaml::scalar(d, f, "a directory"), location(f, d)));
       }
     }
     read_threads(top, f);
@@ -162,6 +162,15 @@ class Loader {
   }
 
  private:
+  // fs::weakly_canonical without its exception: a path the file system
+  // refuses (a name too long, a loop of links) is a config error at `where`.
+  static fs::path canonical_path(const fs::path& path, const SourceLocation& where) {
+    std::error_code ec;
+    fs::path canonical = fs::weakly_canonical(path, ec);
+    if (ec) fail(where, "path '" + path.string() + "': " + ec.message());
+    return canonical;
+  }
+
   // What a name means inside one composite body.
   struct Local {
     bool composite = false;
@@ -360,11 +369,12 @@ class Loader {
     const YAML::Node inc = e.get("include");
     const std::string rel = yaml::scalar(inc, f, "a file name");
     const fs::path path = (file.parent_path() / rel).lexically_normal();
-    if (!fs::is_regular_file(path)) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
       fail(location(f, inc),
            "include '" + rel + "': no such file (looked for " + path.string() + ")");
     }
-    const fs::path canonical = fs::weakly_canonical(path);
+    const fs::path canonical = canonical_path(path, location(f, inc));
     if (include_stack_.size() >= kMaxIncludeDepth) {
       fail(location(f, inc), "include '" + rel + "': includes nest deeper than " +
                                  std::to_string(kMaxIncludeDepth) + " files");
