@@ -28,10 +28,9 @@ std::vector<ParamSpec> ModelJointController::param_specs(const GainDocs& gains,
                                                          std::vector<ParamSpec> extra) {
   std::vector<ParamSpec> specs = {
       model_param(),
-      param::real_vector("kp").range(0.0, 1e9).unit(gains.kp_unit).doc(gains.kp_doc),
-      param::real_vector("kd").range(0.0, 1e9).unit(gains.kd_unit).doc(gains.kd_doc),
-      reference_timeout_param(),
   };
+  for (ParamSpec& g : gain_params(gains)) specs.push_back(std::move(g));
+  specs.push_back(reference_timeout_param());
   specs.insert(specs.end(), extra.begin(), extra.end());
   return specs;
 }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/joint_setpoint.hpp"
+#include "common/model_params.hpp"
 #include "robotics/model/data.hpp"
 #include "robotics/model/model.hpp"
 #include "robotics/types/joint_command.hpp"
@@ -62,14 +63,6 @@ class JointController : public Component {
   UpdateStatus update(const Tick& tick) noexcept final;
 
   JointSetpoint setpoint_;
-};
-
-/// The units and docs of a model-based law's `kp` and `kd` gains.
-struct GainDocs {
-  const char* kp_unit;
-  const char* kp_doc;
-  const char* kd_unit;
-  const char* kd_doc;
 };
 
 /// Effort gains (N*m/rad, N*m*s/rad), the usual PD pair.

@@ -28,6 +28,11 @@ int frame_index_param(const Params& params, const Model& model) {
   return id;
 }
 
+std::vector<ParamSpec> gain_params(const GainDocs& gains) {
+  return {param::real_vector("kp").range(0.0, 1e9).unit(gains.kp_unit).doc(gains.kp_doc),
+          param::real_vector("kd").range(0.0, 1e9).unit(gains.kd_unit).doc(gains.kd_doc)};
+}
+
 Model load_model_param(const Params& params, const std::string& name) {
   const std::string& path = params.path(name);
   try {

@@ -11,6 +11,7 @@
 ///     out.tau = gravity(model_, *data_, s.q);     // in update(): no allocation
 
 #include <string>
+#include <vector>
 
 #include "robotics/model/model.hpp"
 #include "robotics/types/joint_vector.hpp"
@@ -37,6 +38,17 @@ int frame_index_param(const Params& params, const Model& model);
 /// `model`, as a JointVector (nq). Throws ConfigError naming the parameter,
 /// the model and both sizes otherwise.
 JointVector joint_vector_param(const Params& params, const std::string& name, const Model& model);
+
+/// The units and docs of a law's `kp` and `kd` gains (joint or task space).
+struct GainDocs {
+  const char* kp_unit;
+  const char* kp_doc;
+  const char* kd_unit;
+  const char* kd_doc;
+};
+
+/// The specs of `kp` and `kd` (real vectors, each entry in [0, 1e9]).
+std::vector<ParamSpec> gain_params(const GainDocs& gains);
 
 /// The real-vector parameter `name` with 1..kMaxJoints entries (it sets the
 /// number of joints n of a component without a model), as a JointVector.

@@ -40,15 +40,8 @@ class TaskController : public Component {
   const TaskSetpoint& setpoint() const { return setpoint_; }
 
  protected:
-  /// The units and docs of `kp` and `kd`.
-  struct TaskGainDocs {
-    const char* kp_unit;
-    const char* kp_doc;
-    const char* kd_unit;
-    const char* kd_doc;
-  };
   /// The specs of model, frame, task, kp, kd, reference_timeout, then `extra`.
-  static std::vector<ParamSpec> param_specs(const TaskGainDocs& gains,
+  static std::vector<ParamSpec> param_specs(const GainDocs& gains,
                                             std::vector<ParamSpec> extra = {});
   /// The law's own parameters (after the model, frame, task and gains).
   virtual void configure_law(const Params& params) { (void)params; }
@@ -71,8 +64,8 @@ class TaskController : public Component {
   std::optional<Data> data_;  // sized at configure
   int frame_ = -1;            // the controlled frame's index in the model
   TaskSpace task_ = TaskSpace::kPose;
-  TaskVector kp_;  // position gains (m), unit per TaskGainDocs
-  TaskVector kd_;  // velocity gains (m), unit per TaskGainDocs
+  TaskVector kp_;  // position gains (m), unit per GainDocs
+  TaskVector kd_;  // velocity gains (m), unit per GainDocs
 
  private:
   void on_configure(const Params& params) final;
